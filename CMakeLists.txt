@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.18)
+project(Fracas VERSION 0.1.0 DESCRIPTION "FRActure And Slip: dynamic rupture with off-fault damage (FDEM)"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FRACAS_ENABLE_TESTS "Build the test suite" ON)
+option(FRACAS_ENABLE_BENCHMARKS "Build the Google Benchmark harness in bench/" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(FracasDependencies)
+include(GNUInstallDirs)
+
+# One library, Fracas::fracas, assembled from the framework core (src/) and the physics and I/O packages
+# (packages/*), each of which adds its own sources.
+add_library(fracas SHARED)
+add_library(Fracas::fracas ALIAS fracas)
+set_target_properties(fracas PROPERTIES EXPORT_NAME fracas VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(fracas PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/packages>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fracas>)
+target_link_libraries(fracas PUBLIC Fracas::TrilinosDeps MPI::MPI_CXX
+                      PRIVATE METIS::METIS Gmsh::Gmsh HDF5OpenMPI::HDF5)
+target_compile_options(fracas PRIVATE -Wall -Wextra -Wno-unused-parameter)
+configure_file(cmake/Version.hpp.in "${PROJECT_BINARY_DIR}/generated/fracas/Version.hpp" @ONLY)
+
+add_subdirectory(src)
+add_subdirectory(packages)
+add_subdirectory(app)
+
+if(FRACAS_ENABLE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FRACAS_ENABLE_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Installation: the library, its headers and a package configuration for find_package(Fracas).
+include(CMakePackageConfigHelpers)
+install(TARGETS fracas EXPORT FracasTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY src/ packages/ "${PROJECT_BINARY_DIR}/generated/"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fracas FILES_MATCHING PATTERN "*.hpp")
+set(FRACAS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Fracas)
+install(EXPORT FracasTargets NAMESPACE Fracas:: DESTINATION ${FRACAS_CMAKE_DIR})
+configure_package_config_file(cmake/FracasConfig.cmake.in "${PROJECT_BINARY_DIR}/FracasConfig.cmake"
+                              INSTALL_DESTINATION ${FRACAS_CMAKE_DIR})
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/FracasConfigVersion.cmake"
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/FracasConfig.cmake" "${PROJECT_BINARY_DIR}/FracasConfigVersion.cmake"
+              cmake/FracasDependencies.cmake cmake/FindMETIS.cmake cmake/FindGmsh.cmake
+              cmake/FindHDF5OpenMPI.cmake
+        DESTINATION ${FRACAS_CMAKE_DIR})

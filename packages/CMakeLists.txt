@@ -1,0 +1,5 @@
+# Physics and I/O packages; each adds its sources to the fracas library.
+add_subdirectory(mesh)
+add_subdirectory(elasticity)
+add_subdirectory(boundaries)
+add_subdirectory(output)

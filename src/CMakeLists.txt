@@ -1,0 +1,6 @@
+# The framework core: physics-free.
+target_sources(fracas PRIVATE
+  fracas/Parameters.cpp
+  fracas/StateRegistry.cpp
+  fracas/Discretization.cpp
+)

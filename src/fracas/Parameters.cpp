@@ -1,0 +1,199 @@
+#include "fracas/Parameters.hpp"
+
+#include "fracas/Errors.hpp"
+
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+#include <Teuchos_XMLParameterListHelpers.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace fracas::params {
+
+namespace {
+
+std::string withUnit(const std::string& unit, const std::string& doc) { return "[" + unit + "] " + doc; }
+
+// Levenshtein distance, to suggest the parameter a misspelled name meant.
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string suggestion(const std::string& name, const ParameterList& valid) {
+  std::string best;
+  size_t bestDistance = std::max<size_t>(3, name.size() / 3) + 1;
+  for (auto it = valid.begin(); it != valid.end(); ++it) {
+    const size_t d = editDistance(name, valid.name(it));
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = valid.name(it);
+    }
+  }
+  return best.empty() ? "" : " (did you mean '" + best + "'?)";
+}
+
+std::string validNames(const ParameterList& valid) {
+  std::string names;
+  for (auto it = valid.begin(); it != valid.end(); ++it) names += (names.empty() ? "" : ", ") + valid.name(it);
+  return names;
+}
+
+std::string typeName(const Teuchos::ParameterEntry& e) {
+  if (e.isList()) return "ParameterList";
+  return e.getAny(false).typeName();
+}
+
+std::string docOf(const Teuchos::ParameterEntry& e) { return e.docString(); }
+
+}  // namespace
+
+void addDouble(ParameterList& valid, const std::string& name, double defaultValue, const std::string& unit,
+               const std::string& doc, double min, double max) {
+  auto validator = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>(min, max));
+  valid.set(name, defaultValue, withUnit(unit, doc), validator);
+}
+
+void addInt(ParameterList& valid, const std::string& name, int defaultValue, const std::string& doc, int min,
+            int max) {
+  auto validator = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>(min, max));
+  valid.set(name, defaultValue, withUnit("-", doc), validator);
+}
+
+void addBool(ParameterList& valid, const std::string& name, bool defaultValue, const std::string& doc) {
+  valid.set(name, defaultValue, withUnit("-", doc));
+}
+
+void addString(ParameterList& valid, const std::string& name, const std::string& defaultValue,
+               const std::string& doc, const std::vector<std::string>& choices) {
+  if (choices.empty()) {
+    valid.set(name, defaultValue, withUnit("-", doc));
+    return;
+  }
+  Teuchos::Array<std::string> values(choices.begin(), choices.end());
+  valid.set(name, defaultValue, withUnit("-", doc), Teuchos::rcp(new Teuchos::StringValidator(values)));
+}
+
+void addDoubleArray(ParameterList& valid, const std::string& name, const std::string& unit,
+                    const std::string& doc) {
+  valid.set(name, Teuchos::Array<double>(), withUnit(unit, doc));
+}
+
+void addSublist(ParameterList& valid, const std::string& name, const std::string& doc) {
+  valid.sublist(name, false, doc);
+}
+
+void validate(ParameterList& given, const ParameterList& valid, const std::string& where) {
+  for (auto it = given.begin(); it != given.end(); ++it) {
+    const std::string& name = given.name(it);
+    const Teuchos::ParameterEntry& entry = given.entry(it);
+    const Teuchos::ParameterEntry* expected = valid.getEntryPtr(name);
+    if (!expected) {
+      throw InputError("unknown parameter '" + name + "' in " + where + suggestion(name, valid) +
+                       "; valid here: " + validNames(valid));
+    }
+    if (expected->isList() != entry.isList() ||
+        (!entry.isList() && entry.getAny(false).type() != expected->getAny(false).type())) {
+      // An integer written where a double is expected is harmless: promote it.
+      if (!entry.isList() && entry.getAny(false).type() == typeid(int) &&
+          expected->getAny(false).type() == typeid(double)) {
+        given.set(name, static_cast<double>(Teuchos::getValue<int>(entry)));
+      } else {
+        throw InputError("parameter '" + name + "' in " + where + " has type " + typeName(entry) +
+                         ", expected " + typeName(*expected));
+      }
+    }
+    if (expected->isList()) continue;
+    const Teuchos::ParameterEntry& checked = given.getEntry(name);
+    if (auto range = Teuchos::rcp_dynamic_cast<const Teuchos::EnhancedNumberValidator<double>>(
+            expected->validator())) {
+      const double v = Teuchos::getValue<double>(checked);
+      if (!(v >= range->getMin() && v <= range->getMax())) {
+        std::ostringstream msg;
+        msg << "parameter '" << name << "' in " << where << " = " << v << " is out of range [" << range->getMin()
+            << ", " << range->getMax() << "]";
+        throw InputError(msg.str());
+      }
+    } else if (expected->validator()) {
+      try {
+        expected->validator()->validate(checked, name, where);
+      } catch (const std::exception&) {
+        std::ostringstream msg;
+        msg << "parameter '" << name << "' in " << where << " has an invalid value '"
+            << checked.getAny(false) << "'";
+        if (auto strings = Teuchos::rcp_dynamic_cast<const Teuchos::StringValidator>(expected->validator())) {
+          msg << "; allowed:";
+          for (const auto& s : *strings->validStringValues()) msg << " " << s;
+        } else if (auto ints = Teuchos::rcp_dynamic_cast<const Teuchos::EnhancedNumberValidator<int>>(
+                       expected->validator())) {
+          msg << "; range [" << ints->getMin() << ", " << ints->getMax() << "]";
+        }
+        throw InputError(msg.str());
+      }
+    }
+  }
+  for (auto it = valid.begin(); it != valid.end(); ++it) {
+    const std::string& name = valid.name(it);
+    if (!given.isParameter(name) && !valid.entry(it).isList()) given.setEntry(name, valid.entry(it));
+  }
+}
+
+ParameterList readSceneFile(const std::string& path) {
+  std::ifstream probe(path);
+  if (!probe) throw InputError("cannot open scene file '" + path + "'");
+  try {
+    return *Teuchos::getParametersFromXmlFile(path);
+  } catch (const std::exception& e) {
+    std::string why = e.what();
+    if (why.size() > 300) why = why.substr(0, 300) + "...";
+    throw InputError("malformed XML in scene file '" + path + "': " + why);
+  }
+}
+
+void writeMarkdown(std::ostream& out, const ParameterList& valid, const std::string& heading) {
+  out << "\n### " << heading << "\n\n";
+  bool any = false;
+  for (auto it = valid.begin(); it != valid.end(); ++it) {
+    const auto& e = valid.entry(it);
+    if (e.isList()) continue;
+    if (!any) out << "| parameter | type | default | unit | range / choices | meaning |\n|---|---|---|---|---|---|\n";
+    any = true;
+    std::string doc = docOf(e), unit = "-";
+    if (doc.size() > 2 && doc[0] == '[') {
+      const auto close = doc.find(']');
+      unit = doc.substr(1, close - 1);
+      doc = doc.substr(close + 2);
+    }
+    std::ostringstream range;
+    if (auto d = Teuchos::rcp_dynamic_cast<const Teuchos::EnhancedNumberValidator<double>>(e.validator())) {
+      range << "[" << d->getMin() << ", " << d->getMax() << "]";
+    } else if (auto i = Teuchos::rcp_dynamic_cast<const Teuchos::EnhancedNumberValidator<int>>(e.validator())) {
+      range << "[" << i->getMin() << ", " << i->getMax() << "]";
+    } else if (auto s = Teuchos::rcp_dynamic_cast<const Teuchos::StringValidator>(e.validator())) {
+      for (const auto& v : *s->validStringValues()) range << (range.tellp() > 0 ? ", " : "") << "`" << v << "`";
+    }
+    std::ostringstream value;
+    value << e.getAny(false);
+    out << "| `" << valid.name(it) << "` | " << typeName(e) << " | `" << value.str() << "` | " << unit << " | "
+        << range.str() << " | " << doc << " |\n";
+  }
+  for (auto it = valid.begin(); it != valid.end(); ++it) {
+    const auto& e = valid.entry(it);
+    if (!e.isList()) continue;
+    if (e.docString().size()) out << "\nSublist `" << valid.name(it) << "`: " << e.docString() << "\n";
+  }
+}
+
+}  // namespace fracas::params

@@ -3,4 +3,8 @@ target_sources(fracas PRIVATE
   fracas/Parameters.cpp
   fracas/StateRegistry.cpp
   fracas/Discretization.cpp
+  fracas/Material.cpp
+  fracas/EnergyLedger.cpp
+  fracas/ModuleRegistry.cpp
+  fracas/ExplicitIntegrator.cpp
 )

@@ -1,1 +1,33 @@
+# Tests: one executable per package or physics fact, with ctest labels (unit, physics, mpi, input, install).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_program(FRACAS_MPIEXEC NAMES mpirun mpiexec REQUIRED)
+set(FRACAS_MPIEXEC_FLAGS --allow-run-as-root --oversubscribe CACHE STRING "Extra flags for mpirun in tests")
 
+# fracas_add_test(NAME name SOURCES ... LABELS ... [RANKS n ...]): one ctest per rank count.
+function(fracas_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LABELS;RANKS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE Fracas::fracas GTest::gtest)
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+  if(NOT T_RANKS)
+    set(T_RANKS 1)
+  endif()
+  foreach(n IN LISTS T_RANKS)
+    set(test_name ${T_NAME}_np${n})
+    add_test(NAME ${test_name}
+             COMMAND ${FRACAS_MPIEXEC} ${FRACAS_MPIEXEC_FLAGS} -np ${n} $<TARGET_FILE:${T_NAME}>)
+    set(labels ${T_LABELS})
+    if(n GREATER 1)
+      list(APPEND labels mpi)
+    endif()
+    set_tests_properties(${test_name} PROPERTIES LABELS "${labels}" PROCESSORS ${n}
+                         ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1")
+  endforeach()
+endfunction()
+
+foreach(dir common mesh output core physics app install)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,1 +1,1 @@
-target_sources(fracas PRIVATE)
+target_sources(fracas PRIVATE BoundaryGeometry.cpp BoundaryModules.cpp BoundaryFactory.cpp)

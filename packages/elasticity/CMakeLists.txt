@@ -1,1 +1,1 @@
-target_sources(fracas PRIVATE)
+target_sources(fracas PRIVATE ElementFrequency.cpp ElasticityModule.cpp GaussianPulse.cpp ElasticityFactory.cpp)

@@ -88,13 +88,19 @@ class Discretization {
  private:
   Teuchos::RCP<const Comm> comm_;
   Teuchos::RCP<const Map> ownedNodes_, overlapNodes_, rootNodes0_, ownedElementMap_, rootElements0_;
-  Teuchos::RCP<const Tpetra::Import<LO, GO, Node>> overlapImport_, rootNodeImport_, rootElementImport_;
+  using Import = Tpetra::Import<LO, GO, Node>;
+  Teuchos::RCP<const Map> ownedMapOf(Location where) const;
+  Teuchos::RCP<const Map> rootMapOf(Location where) const;
+
+  Teuchos::RCP<const Import> overlapImport_;
+  // Owned -> rank 0 (gather) and rank 0 -> owned (scatter), for nodes and for elements.
+  Teuchos::RCP<const Import> gatherNodes_, scatterNodes_, gatherElements_, scatterElements_;
   Kokkos::View<double* [2], MemSpace> coords_;
   Kokkos::View<LO* [3], MemSpace> elementNodes_;
   Kokkos::View<GO*, MemSpace> elementGlobalIds_;
   Kokkos::View<LO*, MemSpace> ownedElements_;
   GatherLists cornerGather_;
-  std::vector<GO> overlapGids_;
+  std::vector<LO> globalToOverlap_;  // -1 for nodes this rank does not see
   std::vector<std::array<double, 2>> rootNodes_;
   std::vector<std::array<long long, 3>> rootTriangles_;
 };

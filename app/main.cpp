@@ -1,0 +1,93 @@
+// fracas: runs a scene. Exit codes: 0 success, 1 usage, 2 bad input (nothing written), 3 the run failed
+// (earlier results untouched, the failed run kept as <output>.failed), 130 interrupted (checkpoint written).
+#include "driver/BuiltinModules.hpp"
+#include "driver/ParameterDocs.hpp"
+#include "driver/RunLoop.hpp"
+#include "driver/Scene.hpp"
+#include "fracas/Errors.hpp"
+#include "fracas/Version.hpp"
+
+#include <Tpetra_Core.hpp>
+#include <mpi.h>
+
+#include <iostream>
+#include <string>
+
+namespace {
+
+const char* usage =
+    "usage: fracas [options] SCENE.xml\n"
+    "  Runs the scene (Teuchos XML; see docs/input.md). Results go to the scene's Output Directory.\n"
+    "options:\n"
+    "  --check             validate the scene and print the derived quantities (mesh, time step, steps); run nothing\n"
+    "  --restart           continue an interrupted run from its latest checkpoint\n"
+    "  --quiet             no progress lines\n"
+    "  --print-parameters  print the reference of every scene parameter (markdown) and exit\n"
+    "  --version           print the version and exit\n"
+    "  --help              this text\n"
+    "Kokkos options (--kokkos-threads=N ...) are passed to Kokkos.\n";
+
+int fail(const Teuchos::Comm<int>& comm, const std::string& what, int code) {
+  std::cerr << "fracas: error: " << what << std::endl;
+  // Ranks that failed alone must not leave the others waiting in a collective call.
+  if (comm.getSize() > 1) MPI_Abort(MPI_COMM_WORLD, code);
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Tpetra::ScopeGuard scope(&argc, &argv);
+  auto comm = Tpetra::getDefaultComm();
+  const bool root = comm->getRank() == 0;
+
+  std::string scenePath;
+  bool check = false;
+  fracas::driver::RunOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      if (root) std::cout << usage;
+      return 0;
+    } else if (arg == "--version") {
+      if (root) std::cout << "fracas " << FRACAS_VERSION << std::endl;
+      return 0;
+    } else if (arg == "--print-parameters") {
+      if (root) fracas::driver::writeParameterReference(std::cout, fracas::driver::builtinModules());
+      return 0;
+    } else if (arg == "--check") {
+      check = true;
+    } else if (arg == "--restart") {
+      options.restart = true;
+    } else if (arg == "--quiet") {
+      options.quiet = true;
+    } else if (arg.rfind("--", 0) == 0 || !scenePath.empty()) {
+      if (root) std::cerr << "fracas: unknown argument '" << arg << "'\n" << usage;
+      return 1;
+    } else {
+      scenePath = arg;
+    }
+  }
+  if (scenePath.empty()) {
+    if (root) std::cerr << usage;
+    return 1;
+  }
+
+  try {
+    const auto modules = fracas::driver::builtinModules();
+    fracas::driver::Scene scene(scenePath, modules, comm);
+    if (check) {
+      if (root) scene.printDerived(std::cout);
+      return 0;
+    }
+    if (root && !options.quiet) scene.printDerived(std::cout);
+    const auto outcome = fracas::driver::runScene(scene, options);
+    return outcome == fracas::driver::RunOutcome::Interrupted ? 130 : 0;
+  } catch (const fracas::InputError& e) {
+    return fail(*comm, e.what(), 2);
+  } catch (const fracas::RunError& e) {
+    return fail(*comm, e.what(), 3);
+  } catch (const std::exception& e) {
+    return fail(*comm, std::string("internal error: ") + e.what(), 4);
+  }
+}

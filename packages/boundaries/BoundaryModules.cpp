@@ -1,0 +1,192 @@
+#include "boundaries/BoundaryModules.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+
+#include <map>
+
+namespace fracas::boundaries {
+
+namespace {
+
+std::vector<Edge> nodesOf(const std::vector<BoundaryEdge>& edges) {
+  std::vector<Edge> nodes;
+  for (const auto& e : edges) nodes.push_back(e.nodes);
+  return nodes;
+}
+
+// Sums a per-edge-end quantity into the owned nodes, edges in global order, so the sums do not depend on the
+// partition. Returns the owned nodes touched, ascending, with their sums.
+template <int N, class PerEnd>
+std::map<LO, std::array<double, N>> sumOverOwnedEnds(const Discretization& mesh,
+                                                     const std::vector<BoundaryEdge>& edges, PerEnd perEnd) {
+  std::map<LO, std::array<double, N>> sums;
+  const LO nOwned = mesh.numOwnedNodes();
+  for (const auto& local : mesh.localEdges(nodesOf(edges))) {
+    const auto contribution = perEnd(edges[local.globalIndex]);
+    for (LO node : {local.a, local.b}) {
+      if (node >= nOwned) continue;
+      auto [it, inserted] = sums.try_emplace(node, std::array<double, N>{});
+      for (int k = 0; k < N; ++k) it->second[k] += contribution[k];
+    }
+  }
+  return sums;
+}
+
+template <int N>
+void toViews(const std::map<LO, std::array<double, N>>& sums, Kokkos::View<int*, MemSpace>& nodes,
+             Kokkos::View<double* [N], MemSpace>& values, const std::string& label) {
+  nodes = Kokkos::View<int*, MemSpace>(label + " nodes", sums.size());
+  values = Kokkos::View<double* [N], MemSpace>(label + " values", sums.size());
+  auto n = Kokkos::create_mirror_view(nodes);
+  auto v = Kokkos::create_mirror_view(values);
+  size_t i = 0;
+  for (const auto& [node, sum] : sums) {
+    n(i) = node;
+    for (int k = 0; k < N; ++k) v(i, k) = sum[k];
+    ++i;
+  }
+  Kokkos::deep_copy(nodes, n);
+  Kokkos::deep_copy(values, v);
+}
+
+}  // namespace
+
+// ---- dead loads -------------------------------------------------------------------------------------------
+
+void DeadLoadModule::setup(const SetupContext& context) {
+  mesh_ = &context.mesh;
+  const auto sums = sumOverOwnedEnds<2>(*mesh_, edges_, [](const BoundaryEdge& e) {
+    return std::array<double, 2>{0.5 * e.length * e.traction[0], 0.5 * e.length * e.traction[1]};
+  });
+  toViews<2>(sums, nodes_, forces_, "dead load");
+  context.registry.add({"boundary load reference work", Location::Global, {"value"}, "J/m", false, true,
+                        [this](std::vector<double>& v) { v = {referenceWork_}; },
+                        [this](const std::vector<double>& v) { referenceWork_ = v.at(0); }});
+}
+
+double DeadLoadModule::loadWork(const ConstNodalView& u) const {
+  const auto nodes = nodes_;
+  const auto f = forces_;
+  double work = 0.0;
+  Kokkos::parallel_reduce(
+      "fracas::dead_load_work", Kokkos::RangePolicy<ExecSpace>(0, nodes.extent(0)),
+      KOKKOS_LAMBDA(const int k, double& sum) { sum += f(k, 0) * u(nodes(k), 0) + f(k, 1) * u(nodes(k), 1); },
+      work);
+  return work;
+}
+
+void DeadLoadModule::initialize(NodalView displacementOwned, NodalView) {
+  const double local = loadWork(displacementOwned);
+  Teuchos::reduceAll(*mesh_->comm(), Teuchos::REDUCE_SUM, 1, &local, &referenceWork_);
+}
+
+void DeadLoadModule::addForces(const StepState&, NodalView forceOwned) {
+  const auto nodes = nodes_;
+  const auto f = forces_;
+  Kokkos::parallel_for(
+      "fracas::dead_loads", Kokkos::RangePolicy<ExecSpace>(0, nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
+        forceOwned(nodes(k), 0) += f(k, 0);
+        forceOwned(nodes(k), 1) += f(k, 1);
+      });
+}
+
+void DeadLoadModule::addEnergy(const StepState& state, EnergyLedger& ledger) const {
+  // Dead loads: the work done since the start is f . (u - u_start); rank 0 carries the reference share.
+  const double reference = mesh_->rank() == 0 ? referenceWork_ : 0.0;
+  ledger.add("boundary load work", EnergyKind::Input, loadWork(state.displacementOwned) - reference);
+}
+
+// ---- absorbing boundaries ---------------------------------------------------------------------------------
+
+void AbsorbingModule::setup(const SetupContext& context) {
+  const double rho = density_, cp = cp_, cs = cs_;
+  const auto sums = sumOverOwnedEnds<3>(context.mesh, edges_, [=](const BoundaryEdge& e) {
+    // C = rho L/2 (c_p n n^T + c_s t t^T), t = (-n_y, n_x)
+    const double w = 0.5 * rho * e.length, nx = e.normal[0], ny = e.normal[1];
+    return std::array<double, 3>{w * (cp * nx * nx + cs * ny * ny), w * (cp * ny * ny + cs * nx * nx),
+                                 w * (cp - cs) * nx * ny};
+  });
+  toViews<3>(sums, nodes_, dashpots_, "absorbing");
+  absorbed_ = Kokkos::View<double*, MemSpace>("absorbed energy", nodes_.extent(0));
+  const LO nOwned = context.mesh.numOwnedNodes();
+  context.registry.add(
+      {"absorbed energy", Location::Node, {"value"}, "J/m", false, true,
+       [this, nOwned](std::vector<double>& values) {
+         values.assign(nOwned, 0.0);
+         auto n = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nodes_);
+         auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), absorbed_);
+         for (size_t k = 0; k < n.extent(0); ++k) values[n(k)] = a(k);
+       },
+       [this](const std::vector<double>& values) {
+         auto n = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nodes_);
+         auto a = Kokkos::create_mirror_view(absorbed_);
+         for (size_t k = 0; k < n.extent(0); ++k) a(k) = values.at(n(k));
+         Kokkos::deep_copy(absorbed_, a);
+       }});
+}
+
+void AbsorbingModule::addNodalDamping(Kokkos::View<double* [3], MemSpace> damping) const {
+  const auto nodes = nodes_;
+  const auto c = dashpots_;
+  Kokkos::parallel_for(
+      "fracas::absorbing_dashpots", Kokkos::RangePolicy<ExecSpace>(0, nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
+        for (int j = 0; j < 3; ++j) damping(nodes(k), j) += c(k, j);
+      });
+}
+
+void AbsorbingModule::accumulate(const StepState& state) {
+  const auto nodes = nodes_;
+  const auto c = dashpots_;
+  const auto absorbed = absorbed_;
+  const auto v = state.velocityOwned;
+  const double dt = state.dt;
+  Kokkos::parallel_for(
+      "fracas::absorbed_energy", Kokkos::RangePolicy<ExecSpace>(0, nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
+        const double vx = v(nodes(k), 0), vy = v(nodes(k), 1);
+        absorbed(k) += dt * (c(k, 0) * vx * vx + c(k, 1) * vy * vy + 2.0 * c(k, 2) * vx * vy);
+      });
+}
+
+void AbsorbingModule::addEnergy(const StepState&, EnergyLedger& ledger) const {
+  const auto absorbed = absorbed_;
+  double total = 0.0;
+  Kokkos::parallel_reduce(
+      "fracas::sum_absorbed", Kokkos::RangePolicy<ExecSpace>(0, absorbed.extent(0)),
+      KOKKOS_LAMBDA(const int k, double& s) { s += absorbed(k); }, total);
+  ledger.add("absorbed at boundaries", EnergyKind::Dissipated, total);
+}
+
+// ---- fixed boundaries -------------------------------------------------------------------------------------
+
+namespace {
+Kokkos::View<int*, MemSpace> ownedLocalIds(const Discretization& mesh, const std::vector<long long>& gids) {
+  std::vector<int> lids;
+  const auto& map = *mesh.ownedNodeMap();
+  for (long long g : gids)
+    if (map.isNodeGlobalElement(g)) lids.push_back(map.getLocalElement(g));
+  Kokkos::View<int*, MemSpace> view("fixed nodes", lids.size());
+  auto h = Kokkos::create_mirror_view(view);
+  for (size_t i = 0; i < lids.size(); ++i) h(i) = lids[i];
+  Kokkos::deep_copy(view, h);
+  return view;
+}
+}  // namespace
+
+void FixedModule::setup(const SetupContext& context) {
+  x_ = ownedLocalIds(context.mesh, xGlobal_);
+  y_ = ownedLocalIds(context.mesh, yGlobal_);
+}
+
+void FixedModule::constrain(NodalView v, NodalView a) const {
+  for (const auto& [nodes, component] : {std::pair{x_, 0}, std::pair{y_, 1}}) {
+    const int c = component;
+    const auto ids = nodes;
+    Kokkos::parallel_for(
+        "fracas::fix", Kokkos::RangePolicy<ExecSpace>(0, ids.extent(0)), KOKKOS_LAMBDA(const int k) {
+          v(ids(k), c) = 0.0;
+          a(ids(k), c) = 0.0;
+        });
+  }
+}
+
+}  // namespace fracas::boundaries

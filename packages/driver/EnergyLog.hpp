@@ -1,0 +1,23 @@
+#pragma once
+// energy.csv: one row per energy interval with every ledger entry, the balance and its relative error.
+#include "fracas/EnergyLedger.hpp"
+
+#include <string>
+
+namespace fracas::driver {
+
+class EnergyLog {
+ public:
+  // On rank 0 only (others pass writes = false). With resumeAfterStep >= 0 keeps the rows up to that step.
+  EnergyLog(const std::string& path, bool writes, long resumeAfterStep = -1);
+  // `initialTotal` is the balance at the start of the run.
+  void append(long step, double time, const EnergyLedger& ledger, double initialTotal);
+  static double relativeBalanceError(const EnergyLedger& ledger, double initialTotal);
+
+ private:
+  std::string path_;
+  bool writes_;
+  bool headerWritten_ = false;
+};
+
+}  // namespace fracas::driver

@@ -1,0 +1,169 @@
+#include "driver/RunLoop.hpp"
+
+#include "driver/EnergyLog.hpp"
+#include "driver/StopRequest.hpp"
+#include "fracas/Errors.hpp"
+#include "fracas/Version.hpp"
+#include "output/Checkpoint.hpp"
+#include "output/ResultsWriter.hpp"
+#include "output/RunDirectory.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace fracas::driver {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+long stepsPer(double interval, double dt, long fallback) {
+  return interval > 0.0 ? std::max(1L, std::lround(interval / dt)) : fallback;
+}
+
+std::string formatSeconds(double s) {
+  std::ostringstream out;
+  if (s < 120) out << std::fixed << std::setprecision(1) << s << " s";
+  else if (s < 7200) out << std::fixed << std::setprecision(1) << s / 60 << " min";
+  else out << std::fixed << std::setprecision(1) << s / 3600 << " h";
+  return out.str();
+}
+
+void writeSummary(const std::string& path, const Scene& scene, double wallSeconds, long stepsRun,
+                  double balanceError, double maxSpeed) {
+  const auto& mesh = scene.mesh();
+  const double dt = scene.integrator().timeStep();
+  const double updatesPerSecond = wallSeconds > 0 ? mesh.numGlobalElements() * stepsRun / wallSeconds : 0.0;
+  std::ofstream out(path);
+  out << std::setprecision(10) << "{\n"
+      << "  \"fracas_version\": \"" << FRACAS_VERSION << "\",\n"
+      << "  \"scene\": \"" << scene.settings().name << "\",\n"
+      << "  \"ranks\": " << mesh.comm()->getSize() << ",\n"
+      << "  \"nodes\": " << mesh.numGlobalNodes() << ",\n"
+      << "  \"elements\": " << mesh.numGlobalElements() << ",\n"
+      << "  \"time_step_s\": " << dt << ",\n"
+      << "  \"stable_time_step_s\": " << scene.integrator().stableTimeStep().dt << ",\n"
+      << "  \"steps\": " << scene.integrator().stepCount() << ",\n"
+      << "  \"steps_this_run\": " << stepsRun << ",\n"
+      << "  \"simulated_time_s\": " << scene.integrator().time() << ",\n"
+      << "  \"wall_time_s\": " << wallSeconds << ",\n"
+      << "  \"element_updates_per_s\": " << updatesPerSecond << ",\n"
+      << "  \"max_speed_m_per_s\": " << maxSpeed << ",\n"
+      << "  \"energy_balance_relative_error\": " << balanceError << "\n"
+      << "}\n";
+}
+
+}  // namespace
+
+RunOutcome runScene(Scene& scene, const RunOptions& options) {
+  const auto& settings = scene.settings();
+  const auto& mesh = scene.mesh();
+  auto& integrator = scene.integrator();
+  auto& registry = scene.registry();
+  const auto& comm = *mesh.comm();
+  const bool root = comm.getRank() == 0;
+  const bool quiet = options.quiet || settings.run.quiet;
+
+  // The energy balance is measured from the state the run started in, which a restart must restore too.
+  double initialTotal = 0.0;
+  registry.add({"initial energy", Location::Global, {"value"}, "J/m", false, true,
+                [&](std::vector<double>& v) { v = {initialTotal}; },
+                [&](const std::vector<double>& v) { initialTotal = v.at(0); }});
+
+  RunDirectory directory(settings.output.directory,
+                         options.restart ? RunDirectory::Mode::Resume : RunDirectory::Mode::Fresh, comm);
+  try {
+    long resumeStep = -1;
+    if (options.restart) {
+      const CheckpointInfo info = readLatestCheckpoint(directory.checkpointPath(), mesh, registry);
+      integrator.restored();
+      resumeStep = info.step;
+      if (root && !quiet) std::cout << "restarting from step " << info.step << " (t = " << info.time << " s)\n";
+    } else {
+      integrator.initialize();
+      initialTotal = integrator.energy().total();
+    }
+    ResultsWriter writer(mesh, registry, directory.workPath(), settings.output.fields, resumeStep);
+    EnergyLog energyLog(directory.workPath() + "/energy.csv", root, resumeStep);
+    if (!options.restart) {
+      writer.writeSnapshot(0, 0.0);
+      energyLog.append(0, 0.0, integrator.energy(), initialTotal);
+    }
+
+    const double dt = integrator.timeStep();
+    const long total = scene.numSteps();
+    const long outputEvery = stepsPer(settings.output.interval, dt, total);
+    const long energyEvery = stepsPer(settings.output.energyInterval, dt, total);
+    const long checkpointEvery = stepsPer(settings.checkpoint.interval, dt, 0);
+    constexpr long finiteCheckEvery = 100, signalCheckEvery = 20;
+
+    installStopHandlers();
+    const auto start = Clock::now();
+    auto lastProgress = start;
+    const long firstStep = integrator.stepCount();
+    long lastSnapshot = firstStep;
+    while (integrator.stepCount() < total) {
+      integrator.step();
+      const long s = integrator.stepCount();
+      const bool last = s == total;
+      const bool snapshot = s % outputEvery == 0 || last;
+      if ((s % finiteCheckEvery == 0 || snapshot) && !integrator.allFinite()) {
+        std::ostringstream msg;
+        msg << "the solution became non-finite at step " << s << " (t = " << integrator.time()
+            << " s): the time step " << dt << " s is unstable (stable limit "
+            << integrator.stableTimeStep().dt << " s) or the scene is ill-posed";
+        throw RunError(msg.str());
+      }
+      if (snapshot) {
+        writer.writeSnapshot(s, integrator.time());
+        lastSnapshot = s;
+      }
+      if (s % energyEvery == 0 || last) energyLog.append(s, integrator.time(), integrator.energy(), initialTotal);
+      if (checkpointEvery > 0 && s % checkpointEvery == 0 && !last)
+        writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep);
+      if (s % signalCheckEvery == 0 && !last && stopRequested(comm)) {
+        writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep);
+        if (root)
+          std::cout << "\ninterrupted at step " << s << " (t = " << integrator.time()
+                    << " s); checkpoint written, continue with --restart" << std::endl;
+        return RunOutcome::Interrupted;
+      }
+      if (root && !quiet && settings.run.progressInterval > 0.0) {
+        const auto now = Clock::now();
+        if (std::chrono::duration<double>(now - lastProgress).count() >= settings.run.progressInterval || last) {
+          lastProgress = now;
+          const double wall = std::chrono::duration<double>(now - start).count();
+          const double rate = (s - firstStep) / std::max(wall, 1e-9);
+          std::cout << "t = " << std::scientific << std::setprecision(3) << integrator.time() << " s ("
+                    << std::fixed << std::setprecision(0) << 100.0 * s / total << "%)  step " << s << "/" << total
+                    << "  " << std::setprecision(0) << rate << " steps/s  ETA " << formatSeconds((total - s) / rate)
+                    << std::endl;
+        }
+      }
+    }
+    (void)lastSnapshot;
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    const EnergyLedger finalEnergy = integrator.energy();
+    const double balance = EnergyLog::relativeBalanceError(finalEnergy, initialTotal);
+    const double maxSpeed = integrator.maxSpeed();
+    const long stepsRun = integrator.stepCount() - firstStep;
+    if (root) writeSummary(directory.workPath() + "/summary.json", scene, wall, stepsRun, balance, maxSpeed);
+    directory.commit();
+    if (root && !quiet) {
+      std::cout << std::defaultfloat << std::setprecision(4) << "finished " << stepsRun << " steps in "
+                << formatSeconds(wall) << " ("
+                << (wall > 0 ? mesh.numGlobalElements() * stepsRun / wall : 0.0) << " element updates/s), energy "
+                << "balance error " << balance << "; results in " << settings.output.directory << std::endl;
+    }
+    return RunOutcome::Finished;
+  } catch (const RunError&) {
+    directory.fail();
+    throw;
+  }
+}
+
+}  // namespace fracas::driver

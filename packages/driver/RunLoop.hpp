@@ -1,0 +1,18 @@
+#pragma once
+// The explicit loop around a built scene: output, energy log, checkpoints, progress, NaN checks, signals, and
+// the run directory's commit (success), fail (blow-up) or hold (interrupted, for --restart).
+#include "driver/Scene.hpp"
+
+namespace fracas::driver {
+
+struct RunOptions {
+  bool restart = false;
+  bool quiet = false;
+};
+
+enum class RunOutcome { Finished, Interrupted };
+
+// Collective. Throws RunError when the run fails (its work directory is then renamed <output>.failed).
+RunOutcome runScene(Scene& scene, const RunOptions& options);
+
+}  // namespace fracas::driver

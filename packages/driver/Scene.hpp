@@ -1,0 +1,46 @@
+#pragma once
+// A scene read from XML and built: validated parameters, mesh, partition, modules, integrator and time step.
+// Building writes nothing, so a refused scene leaves earlier results untouched.
+#include "driver/SceneSettings.hpp"
+#include "fracas/Discretization.hpp"
+#include "fracas/ExplicitIntegrator.hpp"
+#include "fracas/ModuleRegistry.hpp"
+#include "fracas/StateRegistry.hpp"
+#include "mesh/MeshQuality.hpp"
+
+#include <iosfwd>
+#include <memory>
+
+namespace fracas::driver {
+
+class Scene {
+ public:
+  // Collective. Throws InputError for anything wrong in the scene, on every rank.
+  Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RCP<const Teuchos::Comm<int>> comm);
+
+  const SceneSettings& settings() const { return settings_; }
+  SceneSettings& settings() { return settings_; }
+  const Discretization& mesh() const { return *mesh_; }
+  ExplicitIntegrator& integrator() { return *integrator_; }
+  const ExplicitIntegrator& integrator() const { return *integrator_; }
+  StateRegistry& registry() { return registry_; }
+  long numSteps() const { return numSteps_; }
+
+  // The derived quantities printed by --check (rank 0 prints).
+  void printDerived(std::ostream& out) const;
+
+ private:
+  SceneSettings settings_;
+  Material material_;
+  InitialStress initialStress_;
+  MeshQuality quality_{};
+  StateRegistry registry_;
+  std::unique_ptr<Discretization> mesh_;
+  std::unique_ptr<ExplicitIntegrator> integrator_;
+  TimeStepLimit stable_;
+  long numSteps_ = 0;
+  std::vector<std::string> moduleNames_;
+  int ranks_ = 1;
+};
+
+}  // namespace fracas::driver

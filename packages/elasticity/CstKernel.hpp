@@ -1,0 +1,114 @@
+#pragma once
+// Constant-strain-triangle forces, written once for every Kokkos execution space.
+//
+// Total Lagrangian, St Venant-Kirchhoff: F = I + grad u, E = (F^T F - I) / 2, S = S0 + lambda tr(E) I + 2 mu E
+// (+ beta times the same of dE/dt for stiffness-proportional damping), P = F S, f_a = -A P grad N_a. A rigid
+// rotation gives E = 0 exactly, so it makes no stress; for small strains this is linear elasticity. S0 is the
+// initial stress, the reference state. Each element writes its three corner forces to its own slots; the nodes
+// gather them in a fixed order (no atomics), so results do not depend on the backend or the thread count.
+#include <Kokkos_Core.hpp>
+
+namespace fracas::elasticity {
+
+struct ElasticConstants {
+  double lambda, mu;
+  double s0xx, s0yy, s0xy;  // initial (2nd Piola-Kirchhoff = Cauchy at rest) stress
+  double stiffnessDamping;  // beta [s]
+};
+
+// Shape-function gradients and area of each element in the reference configuration.
+template <class MemSpace>
+struct ElementGeometry {
+  Kokkos::View<double* [3][2], MemSpace> gradN;
+  Kokkos::View<double*, MemSpace> area;
+};
+
+// Green-Lagrange strain and deformation gradient of one element.
+struct ElementStrain {
+  double F[2][2];
+  double E[3];  // xx, yy, xy (tensor component, not engineering)
+};
+
+template <class NodalView>
+KOKKOS_INLINE_FUNCTION ElementStrain elementStrain(const double (&g)[3][2], const int (&n)[3], const NodalView& u) {
+  ElementStrain s;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      double f = (i == j) ? 1.0 : 0.0;
+      for (int a = 0; a < 3; ++a) f += u(n[a], i) * g[a][j];
+      s.F[i][j] = f;
+    }
+  const auto& F = s.F;
+  s.E[0] = 0.5 * (F[0][0] * F[0][0] + F[1][0] * F[1][0] - 1.0);
+  s.E[1] = 0.5 * (F[0][1] * F[0][1] + F[1][1] * F[1][1] - 1.0);
+  s.E[2] = 0.5 * (F[0][0] * F[0][1] + F[1][0] * F[1][1]);
+  return s;
+}
+
+KOKKOS_INLINE_FUNCTION void hookeStress(const ElasticConstants& c, const double (&E)[3], double (&S)[3]) {
+  const double trace = E[0] + E[1];
+  S[0] = c.lambda * trace + 2.0 * c.mu * E[0];
+  S[1] = c.lambda * trace + 2.0 * c.mu * E[1];
+  S[2] = 2.0 * c.mu * E[2];
+}
+
+template <class ExecSpace, class MemSpace, class ConstNodalView>
+struct CstForceKernel {
+  using Slots = Kokkos::View<double* [2], MemSpace>;
+  Kokkos::View<const int* [3], MemSpace> elementNodes;
+  Kokkos::View<const double* [3][2], MemSpace> gradN;
+  Kokkos::View<const double*, MemSpace> area;
+  ConstNodalView u, v;  // v used only with stiffness damping
+  ElasticConstants constants;
+  Slots cornerForces;   // slot 3 e + corner
+  Kokkos::View<double*, MemSpace> viscousPower;  // per element, written with stiffness damping only
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int e) const {
+    double g[3][2];
+    int n[3];
+    for (int a = 0; a < 3; ++a) {
+      n[a] = elementNodes(e, a);
+      g[a][0] = gradN(e, a, 0);
+      g[a][1] = gradN(e, a, 1);
+    }
+    const ElementStrain s = elementStrain(g, n, u);
+    double S[3];
+    hookeStress(constants, s.E, S);
+    S[0] += constants.s0xx;
+    S[1] += constants.s0yy;
+    S[2] += constants.s0xy;
+    if (constants.stiffnessDamping > 0.0) {
+      // dE/dt = sym(F^T dF/dt)
+      double Fdot[2][2];
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+          double f = 0.0;
+          for (int a = 0; a < 3; ++a) f += v(n[a], i) * g[a][j];
+          Fdot[i][j] = f;
+        }
+      const auto& F = s.F;
+      const double Edot[3] = {F[0][0] * Fdot[0][0] + F[1][0] * Fdot[1][0], F[0][1] * Fdot[0][1] + F[1][1] * Fdot[1][1],
+                              0.5 * (F[0][0] * Fdot[0][1] + F[1][0] * Fdot[1][1] + Fdot[0][0] * F[0][1] +
+                                     Fdot[1][0] * F[1][1])};
+      double Sv[3];
+      hookeStress(constants, Edot, Sv);
+      for (int k = 0; k < 3; ++k) S[k] += constants.stiffnessDamping * Sv[k];
+      viscousPower(e) = area(e) * constants.stiffnessDamping *
+                        (Sv[0] * Edot[0] + Sv[1] * Edot[1] + 2.0 * Sv[2] * Edot[2]);
+    }
+    const auto& F = s.F;
+    const double P[2][2] = {{F[0][0] * S[0] + F[0][1] * S[2], F[0][0] * S[2] + F[0][1] * S[1]},
+                            {F[1][0] * S[0] + F[1][1] * S[2], F[1][0] * S[2] + F[1][1] * S[1]}};
+    const double A = area(e);
+    for (int a = 0; a < 3; ++a) {
+      cornerForces(3 * e + a, 0) = -A * (P[0][0] * g[a][0] + P[0][1] * g[a][1]);
+      cornerForces(3 * e + a, 1) = -A * (P[1][0] * g[a][0] + P[1][1] * g[a][1]);
+    }
+  }
+
+  void run(int numElements) const {
+    Kokkos::parallel_for("fracas::cst_forces", Kokkos::RangePolicy<ExecSpace>(0, numElements), *this);
+  }
+};
+
+}  // namespace fracas::elasticity

@@ -1,0 +1,248 @@
+#include "elasticity/ElasticityModule.hpp"
+
+#include "elasticity/ElementFrequency.hpp"
+#include "fracas/Errors.hpp"
+#include "fracas/Gather.hpp"
+#include "fracas/Parameters.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace fracas::elasticity {
+
+Teuchos::ParameterList elasticityValidParameters() {
+  Teuchos::ParameterList valid("Elasticity");
+  params::addDouble(valid, "Mass damping", 0.0, "1/s",
+                    "Mass-proportional viscous damping alpha: nodal force -alpha m v (integrated implicitly).", 0.0);
+  params::addDouble(valid, "Stiffness damping", 0.0, "s",
+                    "Stiffness-proportional (Rayleigh) damping beta: element stress += beta C : dE/dt. Shortens "
+                    "the stable time step.",
+                    0.0);
+  return valid;
+}
+
+void ElasticityModule::setup(const SetupContext& context) {
+  mesh_ = &context.mesh;
+  displacement_ = context.displacementOverlap;
+  density_ = context.material.density;
+  constants_ = {context.material.lameLambda(),  context.material.shearModulus(), context.initialStress.xx,
+                context.initialStress.yy,       context.initialStress.xy,     damping_.stiffnessProportional};
+
+  const LO ne = mesh_->numLocalElements();
+  geometry_.gradN = Kokkos::View<double* [3][2], MemSpace>("gradN", ne);
+  geometry_.area = Kokkos::View<double*, MemSpace>("area", ne);
+  auto g = Kokkos::create_mirror_view(geometry_.gradN);
+  auto area = Kokkos::create_mirror_view(geometry_.area);
+  auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->elementNodes());
+  auto X = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->coordinates());
+  auto gids = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->elementGlobalIds());
+  double omega2Max = 0.0;
+  for (LO e = 0; e < ne; ++e) {
+    const double x[3] = {X(nodes(e, 0), 0), X(nodes(e, 1), 0), X(nodes(e, 2), 0)};
+    const double y[3] = {X(nodes(e, 0), 1), X(nodes(e, 1), 1), X(nodes(e, 2), 1)};
+    const double twiceArea = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+    if (!(twiceArea > 0.0)) {
+      std::ostringstream msg;
+      msg << "element " << gids(e) << " is inverted or degenerate (signed area " << 0.5 * twiceArea << " m^2)";
+      throw InputError(msg.str());
+    }
+    double ge[3][2];
+    for (int a = 0; a < 3; ++a) {
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      ge[a][0] = (y[b] - y[c]) / twiceArea;
+      ge[a][1] = (x[c] - x[b]) / twiceArea;
+      g(e, a, 0) = ge[a][0];
+      g(e, a, 1) = ge[a][1];
+    }
+    area(e) = 0.5 * twiceArea;
+    omega2Max = std::max(omega2Max, maxElementOmegaSquared(ge, area(e), constants_.lambda, constants_.mu, density_));
+  }
+  Kokkos::deep_copy(geometry_.gradN, g);
+  Kokkos::deep_copy(geometry_.area, area);
+  cornerForces_ = Kokkos::View<double* [2], MemSpace>("corner forces", 3 * ne);
+
+  double omegaMax = std::sqrt(omega2Max);
+  // Every rank must agree on the step: take the global maximum frequency.
+  double globalOmega = omegaMax;
+  Teuchos::reduceAll(*mesh_->comm(), Teuchos::REDUCE_MAX, 1, &omegaMax, &globalOmega);
+  const double xi = 0.5 * damping_.stiffnessProportional * globalOmega;
+  limit_.dt = 2.0 / globalOmega * (std::sqrt(1.0 + xi * xi) - xi);
+  std::ostringstream why;
+  why << "elastic: highest element frequency " << globalOmega << " rad/s";
+  if (xi > 0.0) why << ", stiffness damping ratio " << xi << " at it";
+  limit_.reason = why.str();
+
+  const LO nOwned = mesh_->numOwnedNodes();
+  mass_ = Kokkos::View<double*, MemSpace>("elastic nodal mass", nOwned);
+  {
+    const auto offsets = mesh_->elementCornerGather().offsets;
+    const auto slots = mesh_->elementCornerGather().slots;
+    const auto areas = geometry_.area;
+    const double rho = density_;
+    const auto mass = mass_;
+    Kokkos::parallel_for(
+        "fracas::lumped_mass", Kokkos::RangePolicy<ExecSpace>(0, nOwned), KOKKOS_LAMBDA(const int i) {
+          double m = 0.0;
+          for (int k = offsets(i); k < offsets(i + 1); ++k) m += rho * areas(slots(k) / 3) / 3.0;
+          mass(i) = m;
+        });
+  }
+
+  const auto owned = mesh_->ownedElements();
+  auto& registry = context.registry;
+  registry.add({"stress", Location::Element, {"xx", "yy", "xy"}, "Pa", true, false,
+                [this](std::vector<double>& values) { values = ownedCauchyStress(displacement_); }, nullptr});
+  if (damping_.stiffnessProportional > 0.0) {
+    viscousPower_ = Kokkos::View<double*, MemSpace>("viscous power", ne);
+    viscousDissipation_ = Kokkos::View<double*, MemSpace>("viscous dissipation", owned.extent(0));
+    registry.add({"stiffness damping dissipation", Location::Element, {"value"}, "J/m", false, true,
+                  [this](std::vector<double>& v) {
+                    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), viscousDissipation_);
+                    v.assign(h.data(), h.data() + h.extent(0));
+                  },
+                  [this](const std::vector<double>& v) {
+                    auto h = Kokkos::create_mirror_view(viscousDissipation_);
+                    for (size_t i = 0; i < v.size(); ++i) h(i) = v[i];
+                    Kokkos::deep_copy(viscousDissipation_, h);
+                  }});
+  }
+  if (damping_.massProportional > 0.0) {
+    massDampingDissipation_ = Kokkos::View<double*, MemSpace>("mass damping dissipation", nOwned);
+    registry.add({"mass damping dissipation", Location::Node, {"value"}, "J/m", false, true,
+                  [this](std::vector<double>& v) {
+                    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), massDampingDissipation_);
+                    v.assign(h.data(), h.data() + h.extent(0));
+                  },
+                  [this](const std::vector<double>& v) {
+                    auto h = Kokkos::create_mirror_view(massDampingDissipation_);
+                    for (size_t i = 0; i < v.size(); ++i) h(i) = v[i];
+                    Kokkos::deep_copy(massDampingDissipation_, h);
+                  }});
+  }
+}
+
+void ElasticityModule::addLumpedMass(Kokkos::View<double*, MemSpace> mass) const {
+  const auto own = mass_;
+  Kokkos::parallel_for(
+      "fracas::add_mass", Kokkos::RangePolicy<ExecSpace>(0, own.extent(0)),
+      KOKKOS_LAMBDA(const int i) { mass(i) += own(i); });
+}
+
+void ElasticityModule::addNodalDamping(Kokkos::View<double* [3], MemSpace> damping) const {
+  if (damping_.massProportional <= 0.0) return;
+  const auto mass = mass_;
+  const double alpha = damping_.massProportional;
+  Kokkos::parallel_for(
+      "fracas::mass_damping", Kokkos::RangePolicy<ExecSpace>(0, mass.extent(0)), KOKKOS_LAMBDA(const int i) {
+        damping(i, 0) += alpha * mass(i);
+        damping(i, 1) += alpha * mass(i);
+      });
+}
+
+TimeStepLimit ElasticityModule::stableTimeStep() const { return limit_; }
+
+void ElasticityModule::addForces(const StepState& state, NodalView forceOwned) {
+  CstForceKernel<ExecSpace, MemSpace, ConstNodalView> kernel{
+      mesh_->elementNodes(), geometry_.gradN, geometry_.area, state.displacementOverlap,
+      state.velocityOverlap, constants_,      cornerForces_,  viscousPower_};
+  kernel.run(mesh_->numLocalElements());
+  gatherSlots(mesh_->elementCornerGather(), cornerForces_, forceOwned);
+}
+
+void ElasticityModule::accumulate(const StepState& state) {
+  const double dt = state.dt;
+  if (damping_.stiffnessProportional > 0.0) {
+    const auto owned = mesh_->ownedElements();
+    const auto power = viscousPower_;
+    const auto dissipation = viscousDissipation_;
+    Kokkos::parallel_for(
+        "fracas::accumulate_viscous", Kokkos::RangePolicy<ExecSpace>(0, owned.extent(0)),
+        KOKKOS_LAMBDA(const int k) { dissipation(k) += dt * power(owned(k)); });
+  }
+  if (damping_.massProportional > 0.0) {
+    const double alpha = damping_.massProportional;
+    const auto mass = mass_;
+    const auto v = state.velocityOwned;
+    const auto dissipation = massDampingDissipation_;
+    Kokkos::parallel_for(
+        "fracas::accumulate_mass_damping", Kokkos::RangePolicy<ExecSpace>(0, mass.extent(0)),
+        KOKKOS_LAMBDA(const int i) {
+          dissipation(i) += dt * alpha * mass(i) * (v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1));
+        });
+  }
+}
+
+void ElasticityModule::addEnergy(const StepState& state, EnergyLedger& ledger) const {
+  const auto owned = mesh_->ownedElements();
+  const auto nodes = mesh_->elementNodes();
+  const auto gradN = geometry_.gradN;
+  const auto area = geometry_.area;
+  const auto u = state.displacementOverlap;
+  const ElasticConstants c = constants_;
+  double strain = 0.0;
+  Kokkos::parallel_reduce(
+      "fracas::strain_energy", Kokkos::RangePolicy<ExecSpace>(0, owned.extent(0)),
+      KOKKOS_LAMBDA(const int k, double& sum) {
+        const int e = owned(k);
+        double g[3][2];
+        int n[3];
+        for (int a = 0; a < 3; ++a) {
+          n[a] = nodes(e, a);
+          g[a][0] = gradN(e, a, 0);
+          g[a][1] = gradN(e, a, 1);
+        }
+        const ElementStrain s = elementStrain(g, n, u);
+        const double tr = s.E[0] + s.E[1];
+        const double EE = s.E[0] * s.E[0] + s.E[1] * s.E[1] + 2.0 * s.E[2] * s.E[2];
+        const double prestressWork = c.s0xx * s.E[0] + c.s0yy * s.E[1] + 2.0 * c.s0xy * s.E[2];
+        sum += area(e) * (prestressWork + 0.5 * c.lambda * tr * tr + c.mu * EE);
+      },
+      strain);
+  ledger.add("strain", EnergyKind::Stored, strain);
+  auto sumOf = [](const Kokkos::View<double*, MemSpace>& view) {
+    double total = 0.0;
+    Kokkos::parallel_reduce(
+        "fracas::sum", Kokkos::RangePolicy<ExecSpace>(0, view.extent(0)),
+        KOKKOS_LAMBDA(const int i, double& s) { s += view(i); }, total);
+    return total;
+  };
+  if (damping_.stiffnessProportional > 0.0)
+    ledger.add("stiffness damping", EnergyKind::Dissipated, sumOf(viscousDissipation_));
+  if (damping_.massProportional > 0.0)
+    ledger.add("mass damping", EnergyKind::Dissipated, sumOf(massDampingDissipation_));
+}
+
+std::vector<double> ElasticityModule::ownedCauchyStress(const ConstNodalView& u) const {
+  const auto owned = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->ownedElements());
+  const auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->elementNodes());
+  const auto gradN = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), geometry_.gradN);
+  const auto uh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+  std::vector<double> values(3 * owned.extent(0));
+  for (size_t k = 0; k < owned.extent(0); ++k) {
+    const int e = owned(k);
+    double g[3][2];
+    int n[3];
+    for (int a = 0; a < 3; ++a) {
+      n[a] = nodes(e, a);
+      g[a][0] = gradN(e, a, 0);
+      g[a][1] = gradN(e, a, 1);
+    }
+    const ElementStrain s = elementStrain(g, n, uh);
+    double S[3];
+    hookeStress(constants_, s.E, S);
+    S[0] += constants_.s0xx;
+    S[1] += constants_.s0yy;
+    S[2] += constants_.s0xy;
+    // sigma = F S F^T / det F
+    const auto& F = s.F;
+    const double J = F[0][0] * F[1][1] - F[0][1] * F[1][0];
+    const double FS[2][2] = {{F[0][0] * S[0] + F[0][1] * S[2], F[0][0] * S[2] + F[0][1] * S[1]},
+                             {F[1][0] * S[0] + F[1][1] * S[2], F[1][0] * S[2] + F[1][1] * S[1]}};
+    values[3 * k + 0] = (FS[0][0] * F[0][0] + FS[0][1] * F[0][1]) / J;
+    values[3 * k + 1] = (FS[1][0] * F[1][0] + FS[1][1] * F[1][1]) / J;
+    values[3 * k + 2] = (FS[0][0] * F[1][0] + FS[0][1] * F[1][1]) / J;
+  }
+  return values;
+}
+
+}  // namespace fracas::elasticity

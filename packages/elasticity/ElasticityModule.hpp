@@ -1,0 +1,55 @@
+#pragma once
+// Plane-strain elasticity of the triangles: lumped mass, element forces (CstKernel), optional viscous damping,
+// strain energy, the element stress for output, and the elastic stable time step.
+//
+// Damping (both off by default):
+//   mass-proportional       f = -alpha M v                 ("Mass damping" alpha [1/s]), integrated implicitly;
+//   stiffness-proportional  S += beta C : dE/dt            ("Stiffness damping" beta [s]), explicit, so it
+//                           shortens the stable step to 2/w (sqrt(1 + xi^2) - xi), xi = beta w / 2.
+#include "elasticity/CstKernel.hpp"
+#include "fracas/Module.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+namespace fracas::elasticity {
+
+struct DampingParameters {
+  double massProportional = 0.0;       // alpha [1/s]
+  double stiffnessProportional = 0.0;  // beta [s]
+};
+
+Teuchos::ParameterList elasticityValidParameters();
+
+class ElasticityModule : public Module {
+ public:
+  explicit ElasticityModule(const DampingParameters& damping) : damping_(damping) {}
+  std::string name() const override { return "elasticity"; }
+
+  void setup(const SetupContext& context) override;
+  void addLumpedMass(Kokkos::View<double*, MemSpace> mass) const override;
+  void addNodalDamping(Kokkos::View<double* [3], MemSpace> damping) const override;
+  TimeStepLimit stableTimeStep() const override;
+  bool needsOverlapVelocity() const override { return damping_.stiffnessProportional > 0.0; }
+  void addForces(const StepState& state, NodalView forceOwned) override;
+  void accumulate(const StepState& state) override;
+  void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
+
+  // Cauchy stress (xx, yy, xy) of the owned elements for the displacement `u` (overlap), entity-major.
+  std::vector<double> ownedCauchyStress(const ConstNodalView& u) const;
+
+ private:
+  DampingParameters damping_;
+  const Discretization* mesh_ = nullptr;
+  double density_ = 0.0;
+  ElasticConstants constants_{};
+  ElementGeometry<MemSpace> geometry_;
+  Kokkos::View<double* [2], MemSpace> cornerForces_;
+  Kokkos::View<double*, MemSpace> viscousPower_;        // per local element, stiffness damping only
+  Kokkos::View<double*, MemSpace> viscousDissipation_;  // per owned element, accumulated
+  Kokkos::View<double*, MemSpace> massDampingDissipation_;  // per owned node, accumulated
+  Kokkos::View<double*, MemSpace> mass_;                // per owned node (for mass damping)
+  ConstNodalView displacement_;                         // the integrator's overlap displacement
+  TimeStepLimit limit_;
+};
+
+}  // namespace fracas::elasticity

@@ -1,0 +1,41 @@
+#pragma once
+// Where snapshots live in fields.h5 and what each holds, shared by the writer of the HDF5 file and of the XDMF
+// description that lets ParaView open it:
+//   /mesh/coordinates                  N x 2 double
+//   /mesh/triangles                    M x 3 int64 (node ids, counter-clockwise)
+//   /snapshots/NNNNNN                  group, attributes step (int64) and time (double)
+//   /snapshots/NNNNNN/<field>          entities x components double, attributes unit, components, location
+//   /snapshots/NNNNNN/paraview/<field> N x 3 copy of a planar vector field (components x, y), z = 0
+#include "fracas/StateRegistry.hpp"
+
+#include <string>
+#include <vector>
+
+namespace fracas {
+
+struct SnapshotField {
+  std::string name;
+  Location location = Location::Node;
+  std::vector<std::string> components;
+};
+
+struct SnapshotRecord {
+  long index = 0;  // position in the sequence, NNNNNN in the group name
+  long step = 0;
+  double time = 0;
+  std::vector<SnapshotField> fields;
+};
+
+constexpr const char* resultsFileName = "fields.h5";
+constexpr const char* resultsDescriptionName = "fields.xmf";
+
+std::string snapshotGroupName(long index);  // "NNNNNN", the name below /snapshots
+std::string snapshotGroupPath(long index);  // "/snapshots/NNNNNN"
+// Planar vectors (components exactly x, y of a node or element field) are shown as ParaView vectors.
+bool isPlanarVector(const SnapshotField& field);
+
+// The names used for a field's location in the `location` attribute: "node", "element", "global".
+std::string locationName(Location where);
+Location locationFromName(const std::string& name);  // throws RunError for an unknown name
+
+}  // namespace fracas

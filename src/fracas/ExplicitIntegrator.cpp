@@ -1,0 +1,223 @@
+#include "fracas/ExplicitIntegrator.hpp"
+
+#include "fracas/Errors.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_MultiVector.hpp>
+
+#include <cmath>
+
+namespace fracas {
+
+namespace {
+
+NodalView nodal(MultiVector& mv) { return mv.getLocalViewDevice(Tpetra::Access::ReadWrite); }
+
+// A registry entry that saves and restores a nodal MultiVector.
+FieldEntry nodalField(const std::string& name, const std::string& unit, bool output, MultiVector& mv) {
+  auto read = [&mv](std::vector<double>& values) {
+    auto h = mv.getLocalViewHost(Tpetra::Access::ReadOnly);
+    values.resize(2 * h.extent(0));
+    for (size_t i = 0; i < h.extent(0); ++i)
+      for (int c = 0; c < 2; ++c) values[2 * i + c] = h(i, c);
+  };
+  auto write = [&mv](const std::vector<double>& values) {
+    auto h = mv.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t i = 0; i < h.extent(0); ++i)
+      for (int c = 0; c < 2; ++c) h(i, c) = values.at(2 * i + c);
+  };
+  return {name, Location::Node, {"x", "y"}, unit, output, true, read, write};
+}
+
+}  // namespace
+
+ExplicitIntegrator::ExplicitIntegrator(const Discretization& mesh, std::vector<std::unique_ptr<Module>> modules,
+                                       StateRegistry& registry, const Material& material,
+                                       const InitialStress& initialStress)
+    : mesh_(mesh), modules_(std::move(modules)) {
+  for (const auto& m : modules_) needOverlapVelocity_ = needOverlapVelocity_ || m->needsOverlapVelocity();
+  u_ = Teuchos::rcp(new MultiVector(mesh.ownedNodeMap(), 2));
+  v_ = Teuchos::rcp(new MultiVector(mesh.ownedNodeMap(), 2));
+  a_ = Teuchos::rcp(new MultiVector(mesh.ownedNodeMap(), 2));
+  f_ = Teuchos::rcp(new MultiVector(mesh.ownedNodeMap(), 2));
+  uOverlap_ = Teuchos::rcp(new MultiVector(mesh.overlapNodeMap(), 2));
+  if (needOverlapVelocity_) vOverlap_ = Teuchos::rcp(new MultiVector(mesh.overlapNodeMap(), 2));
+
+  registry.add(nodalField("displacement", "m", true, *u_));
+  registry.add(nodalField("velocity", "m/s", true, *v_));
+  registry.add(nodalField("acceleration", "m/s^2", false, *a_));
+  registry.add({"time", Location::Global, {"value"}, "s", false, true,
+                [this](std::vector<double>& v) { v = {time_}; },
+                [this](const std::vector<double>& v) { time_ = v.at(0); }});
+  registry.add({"step", Location::Global, {"value"}, "-", false, true,
+                [this](std::vector<double>& v) { v = {static_cast<double>(step_)}; },
+                [this](const std::vector<double>& v) { step_ = static_cast<long>(v.at(0)); }});
+
+  const SetupContext context{mesh, registry, material, initialStress, nodal(*uOverlap_)};
+  for (const auto& m : modules_) m->setup(context);
+
+  const LO n = mesh.numOwnedNodes();
+  mass_ = Kokkos::View<double*, MemSpace>("nodal mass", n);
+  dashpots_ = Kokkos::View<double* [3], MemSpace>("nodal dashpots", n);
+  for (const auto& m : modules_) {
+    m->addLumpedMass(mass_);
+    m->addNodalDamping(dashpots_);
+  }
+  double anyDashpot = 0.0;
+  Kokkos::parallel_reduce(
+      "fracas::any_dashpot", Kokkos::RangePolicy<ExecSpace>(0, n),
+      KOKKOS_LAMBDA(const int i, double& s) { s += std::abs(dashpots_(i, 0)) + std::abs(dashpots_(i, 1)); },
+      anyDashpot);
+  hasDashpots_ = anyDashpot > 0.0;
+
+  double minMass = std::numeric_limits<double>::infinity();
+  const auto mass = mass_;
+  Kokkos::parallel_reduce(
+      "fracas::min_mass", Kokkos::RangePolicy<ExecSpace>(0, n),
+      KOKKOS_LAMBDA(const int i, double& m) { m = mass(i) < m ? mass(i) : m; }, Kokkos::Min<double>(minMass));
+  if (n > 0 && !(minMass > 0.0)) throw InputError("a mesh node carries no mass (is it used by no element?)");
+}
+
+TimeStepLimit ExplicitIntegrator::stableTimeStep() const {
+  TimeStepLimit smallest;
+  for (const auto& m : modules_) {
+    const TimeStepLimit limit = m->stableTimeStep();
+    if (limit.dt < smallest.dt) smallest = limit;
+  }
+  return smallest;
+}
+
+StepState ExplicitIntegrator::currentState() const {
+  StepState s;
+  s.displacementOverlap = uOverlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+  if (needOverlapVelocity_) s.velocityOverlap = vOverlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+  s.displacementOwned = u_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+  s.velocityOwned = v_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+  s.time = time_;
+  s.dt = dt_;
+  return s;
+}
+
+void ExplicitIntegrator::refreshOverlap() {
+  mesh_.importToOverlap(*u_, *uOverlap_);
+  if (needOverlapVelocity_) mesh_.importToOverlap(*v_, *vOverlap_);
+}
+
+void ExplicitIntegrator::computeAccelerations(const StepState& state) {
+  f_->putScalar(0.0);
+  const NodalView f = nodal(*f_);
+  for (const auto& m : modules_) m->addForces(state, f);
+  const NodalView v = nodal(*v_), a = nodal(*a_);
+  const auto mass = mass_;
+  const auto c = dashpots_;
+  const double h = 0.5 * dt_;
+  const LO n = mesh_.numOwnedNodes();
+  if (hasDashpots_) {
+    Kokkos::parallel_for(
+        "fracas::velocity_update_damped", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const int i) {
+          // (m I + h C) v_new = m v + h f, C = [[cxx, cxy], [cxy, cyy]]
+          const double m = mass(i);
+          const double a11 = m + h * c(i, 0), a22 = m + h * c(i, 1), a12 = h * c(i, 2);
+          const double r1 = m * v(i, 0) + h * f(i, 0), r2 = m * v(i, 1) + h * f(i, 1);
+          const double det = a11 * a22 - a12 * a12;
+          const double vx = (a22 * r1 - a12 * r2) / det, vy = (a11 * r2 - a12 * r1) / det;
+          v(i, 0) = vx;
+          v(i, 1) = vy;
+          a(i, 0) = (f(i, 0) - c(i, 0) * vx - c(i, 2) * vy) / m;
+          a(i, 1) = (f(i, 1) - c(i, 2) * vx - c(i, 1) * vy) / m;
+        });
+  } else {
+    Kokkos::parallel_for(
+        "fracas::velocity_update", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const int i) {
+          for (int d = 0; d < 2; ++d) {
+            a(i, d) = f(i, d) / mass(i);
+            v(i, d) += h * a(i, d);
+          }
+        });
+  }
+  for (const auto& m : modules_) m->constrain(v, a);
+}
+
+void ExplicitIntegrator::initialize() {
+  const NodalView u = nodal(*u_), v = nodal(*v_);
+  for (const auto& m : modules_) m->initialize(u, v);
+  refreshOverlap();
+  // a(0) from the initial state: the velocity update of computeAccelerations must not move v, so use h = 0.
+  const double dt = dt_;
+  dt_ = 0.0;
+  computeAccelerations(currentState());
+  dt_ = dt;
+  time_ = 0.0;
+  step_ = 0;
+}
+
+void ExplicitIntegrator::restored() { refreshOverlap(); }
+
+void ExplicitIntegrator::step() {
+  const double dt = dt_, h = 0.5 * dt_;
+  {
+    const NodalView u = nodal(*u_), v = nodal(*v_), a = nodal(*a_);
+    Kokkos::parallel_for(
+        "fracas::drift", Kokkos::RangePolicy<ExecSpace>(0, mesh_.numOwnedNodes()), KOKKOS_LAMBDA(const int i) {
+          for (int d = 0; d < 2; ++d) {
+            v(i, d) += h * a(i, d);
+            u(i, d) += dt * v(i, d);
+          }
+        });
+  }
+  refreshOverlap();
+  computeAccelerations(currentState());
+  time_ += dt;
+  ++step_;
+  const StepState end = currentState();
+  for (const auto& m : modules_) m->accumulate(end);
+}
+
+EnergyLedger ExplicitIntegrator::energy() const {
+  EnergyLedger ledger;
+  const auto v = v_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+  const auto mass = mass_;
+  double kinetic = 0.0;
+  Kokkos::parallel_reduce(
+      "fracas::kinetic_energy", Kokkos::RangePolicy<ExecSpace>(0, mesh_.numOwnedNodes()),
+      KOKKOS_LAMBDA(const int i, double& s) { s += 0.5 * mass(i) * (v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1)); },
+      kinetic);
+  ledger.add("kinetic", EnergyKind::Stored, kinetic);
+  const StepState state = currentState();
+  for (const auto& m : modules_) m->addEnergy(state, ledger);
+  ledger.sumOverRanks(*mesh_.comm());
+  return ledger;
+}
+
+bool ExplicitIntegrator::allFinite() const {
+  const auto u = u_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+  const auto v = v_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+  int bad = 0;
+  Kokkos::parallel_reduce(
+      "fracas::finite_check", Kokkos::RangePolicy<ExecSpace>(0, mesh_.numOwnedNodes()),
+      KOKKOS_LAMBDA(const int i, int& s) {
+        for (int d = 0; d < 2; ++d)
+          if (!(u(i, d) - u(i, d) == 0.0) || !(v(i, d) - v(i, d) == 0.0)) s += 1;  // false for NaN and inf
+      },
+      bad);
+  int anyBad = 0;
+  Teuchos::reduceAll(*mesh_.comm(), Teuchos::REDUCE_SUM, 1, &bad, &anyBad);
+  return anyBad == 0;
+}
+
+double ExplicitIntegrator::maxSpeed() const {
+  const auto v = v_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+  double local = 0.0;
+  Kokkos::parallel_reduce(
+      "fracas::max_speed", Kokkos::RangePolicy<ExecSpace>(0, mesh_.numOwnedNodes()),
+      KOKKOS_LAMBDA(const int i, double& m) {
+        const double s = std::sqrt(v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1));
+        m = s > m ? s : m;
+      },
+      Kokkos::Max<double>(local));
+  double global = 0.0;
+  Teuchos::reduceAll(*mesh_.comm(), Teuchos::REDUCE_MAX, 1, &local, &global);
+  return global;
+}
+
+}  // namespace fracas

@@ -1,0 +1,62 @@
+#pragma once
+// Explicit central differences in velocity-Verlet form, lumped mass, over the nodal state in Tpetra vectors:
+//   v += dt/2 a;  u += dt v;  import u (and v) to the ghosts;  f = sum of module forces;
+//   (M + dt/2 C) v_new = M v + dt/2 f;  a = (f - C v_new) / M
+// where C holds the nodal dashpots (absorbing boundaries, mass damping), treated with the trapezoidal rule so
+// they never limit the time step. Modules are called in a fixed order.
+#include "fracas/Discretization.hpp"
+#include "fracas/EnergyLedger.hpp"
+#include "fracas/Module.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace fracas {
+
+class ExplicitIntegrator {
+ public:
+  // Allocates the state, sets the modules up (they register their state) and registers its own: displacement,
+  // velocity and acceleration (nodes), time and step (global).
+  ExplicitIntegrator(const Discretization& mesh, std::vector<std::unique_ptr<Module>> modules,
+                     StateRegistry& registry, const Material& material, const InitialStress& initialStress);
+
+  // The smallest of the modules' limits.
+  TimeStepLimit stableTimeStep() const;
+  void setTimeStep(double dt) { dt_ = dt; }
+  double timeStep() const { return dt_; }
+
+  // Fresh start: initial conditions, then the forces and accelerations at t = 0.
+  void initialize();
+  // After the registry restored a checkpoint: refresh the ghosts (the restored acceleration is kept as is).
+  void restored();
+  void step();
+
+  double time() const { return time_; }
+  long stepCount() const { return step_; }
+
+  // Collective: every module's energies plus the kinetic energy, summed over ranks.
+  EnergyLedger energy() const;
+  // Collective: true if every velocity and displacement is finite on every rank.
+  bool allFinite() const;
+  // Collective: the largest nodal speed.
+  double maxSpeed() const;
+
+  const std::vector<std::unique_ptr<Module>>& modules() const { return modules_; }
+  StepState currentState() const;
+
+ private:
+  void computeAccelerations(const StepState& state);
+  void refreshOverlap();
+
+  const Discretization& mesh_;
+  std::vector<std::unique_ptr<Module>> modules_;
+  bool needOverlapVelocity_ = false;
+  bool hasDashpots_ = false;
+  double dt_ = 0.0, time_ = 0.0;
+  long step_ = 0;
+  Teuchos::RCP<MultiVector> u_, v_, a_, f_, uOverlap_, vOverlap_;
+  Kokkos::View<double*, MemSpace> mass_;
+  Kokkos::View<double* [3], MemSpace> dashpots_;
+};
+
+}  // namespace fracas

@@ -1,0 +1,77 @@
+#pragma once
+// A physics module: one effect (elasticity, a boundary condition, later faults, cohesion, contact). The app adds
+// only the modules a scene asks for; the integrator calls them in a fixed order, so the sum of their forces on a
+// node is the same on every rank count.
+#include "fracas/Discretization.hpp"
+#include "fracas/EnergyLedger.hpp"
+#include "fracas/Material.hpp"
+#include "fracas/StateRegistry.hpp"
+
+#include <Kokkos_Core.hpp>
+
+#include <limits>
+#include <string>
+
+namespace fracas {
+
+using NodalView = Kokkos::View<double**, Kokkos::LayoutLeft, MemSpace>;  // (node, component), Tpetra layout
+using ConstNodalView = Kokkos::View<const double**, Kokkos::LayoutLeft, MemSpace>;
+
+// What a module sees at set-up.
+struct SetupContext {
+  const Discretization& mesh;
+  StateRegistry& registry;
+  const Material& material;
+  const InitialStress& initialStress;
+  ConstNodalView displacementOverlap;  // always current when modules are asked for forces, output or energy
+};
+
+// What a module sees during a step. Overlap views cover owned nodes (first rows) and ghosts.
+struct StepState {
+  ConstNodalView displacementOverlap;
+  ConstNodalView velocityOverlap;  // filled only when some module needsOverlapVelocity()
+  ConstNodalView displacementOwned;
+  ConstNodalView velocityOwned;    // in addForces: half-step velocity; in accumulate: end-of-step velocity
+  double time = 0.0;
+  double dt = 0.0;
+};
+
+// A bound on the time step and what sets it, for the run summary and --check.
+struct TimeStepLimit {
+  double dt = std::numeric_limits<double>::infinity();
+  std::string reason;
+};
+
+class Module {
+ public:
+  virtual ~Module() = default;
+  virtual std::string name() const = 0;
+
+  // Allocates the module's state and registers it (output, checkpoint).
+  virtual void setup(const SetupContext& context) {}
+
+  // Lumped mass of owned nodes (one column) and the implicit nodal dashpots (columns cxx, cyy, cxy) that the
+  // integrator treats with the trapezoidal rule, so dashpots never limit the time step.
+  virtual void addLumpedMass(Kokkos::View<double*, MemSpace> mass) const {}
+  virtual void addNodalDamping(Kokkos::View<double* [3], MemSpace> damping) const {}
+
+  virtual TimeStepLimit stableTimeStep() const { return {}; }
+  virtual bool needsOverlapVelocity() const { return false; }
+
+  // Initial conditions on owned nodes (before the first force evaluation).
+  virtual void initialize(NodalView displacementOwned, NodalView velocityOwned) {}
+
+  // Adds this module's forces on owned nodes (dashpot forces excluded: see addNodalDamping).
+  virtual void addForces(const StepState& state, NodalView forceOwned) = 0;
+
+  // Zeroes the prescribed components of owned velocities and accelerations.
+  virtual void constrain(NodalView velocityOwned, NodalView accelerationOwned) const {}
+
+  // Once per step, after the velocity update: integrate dissipated power and work of the step.
+  virtual void accumulate(const StepState& state) {}
+
+  // This rank's share of the module's energies.
+  virtual void addEnergy(const StepState& state, EnergyLedger& ledger) const {}
+};
+
+}  // namespace fracas

@@ -22,6 +22,7 @@ const char* usage =
     "  --check             validate the scene and print the derived quantities (mesh, time step, steps); run nothing\n"
     "  --restart           continue an interrupted run from its latest checkpoint\n"
     "  --quiet             no progress lines\n"
+    "  --stop-after N      write a checkpoint and stop after N steps, as if interrupted (resume with --restart)\n"
     "  --print-parameters  print the reference of every scene parameter (markdown) and exit\n"
     "  --version           print the version and exit\n"
     "  --help              this text\n"
@@ -61,6 +62,8 @@ int main(int argc, char** argv) {
       options.restart = true;
     } else if (arg == "--quiet") {
       options.quiet = true;
+    } else if (arg == "--stop-after" && i + 1 < argc) {
+      options.stopAfterSteps = std::stol(argv[++i]);
     } else if (arg.rfind("--", 0) == 0 || !scenePath.empty()) {
       if (root) std::cerr << "fracas: unknown argument '" << arg << "'\n" << usage;
       return 1;

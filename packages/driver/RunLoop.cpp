@@ -105,7 +105,6 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     const auto start = Clock::now();
     auto lastProgress = start;
     const long firstStep = integrator.stepCount();
-    long lastSnapshot = firstStep;
     while (integrator.stepCount() < total) {
       integrator.step();
       const long s = integrator.stepCount();
@@ -118,14 +117,12 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
             << integrator.stableTimeStep().dt << " s) or the scene is ill-posed";
         throw RunError(msg.str());
       }
-      if (snapshot) {
-        writer.writeSnapshot(s, integrator.time());
-        lastSnapshot = s;
-      }
+      if (snapshot) writer.writeSnapshot(s, integrator.time());
       if (s % energyEvery == 0 || last) energyLog.append(s, integrator.time(), integrator.energy(), initialTotal);
       if (checkpointEvery > 0 && s % checkpointEvery == 0 && !last)
         writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep);
-      if (s % signalCheckEvery == 0 && !last && stopRequested(comm)) {
+      const bool stopNow = options.stopAfterSteps >= 0 && s - firstStep >= options.stopAfterSteps;
+      if (!last && (stopNow || (s % signalCheckEvery == 0 && stopRequested(comm)))) {
         writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep);
         if (root)
           std::cout << "\ninterrupted at step " << s << " (t = " << integrator.time()
@@ -145,7 +142,6 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
         }
       }
     }
-    (void)lastSnapshot;
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     const EnergyLedger finalEnergy = integrator.energy();
     const double balance = EnergyLog::relativeBalanceError(finalEnergy, initialTotal);

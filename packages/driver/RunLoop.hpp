@@ -8,6 +8,7 @@ namespace fracas::driver {
 struct RunOptions {
   bool restart = false;
   bool quiet = false;
+  long stopAfterSteps = -1;  // checkpoint and stop after this many steps of this run, as if interrupted
 };
 
 enum class RunOutcome { Finished, Interrupted };

@@ -62,7 +62,8 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
   const auto& time = settings_.time;
   double dt = time.timeStep;
   if (dt == 0.0) {
-    dt = time.safetyFactor * stable_.dt;
+    // The automatic step lands exactly on the end time.
+    dt = time.endTime / std::ceil(time.endTime / (time.safetyFactor * stable_.dt));
   } else if (dt > stable_.dt && !time.forceTimeStep) {
     std::ostringstream msg;
     msg << "'Time step' in Scene->Time = " << dt << " s exceeds the stable limit " << stable_.dt << " s ("

@@ -65,7 +65,9 @@ GmshMesh::GmshMesh(const std::string& what) : what_(what) {
   const auto surfaces = readTriangles(what);
   std::vector<std::size_t> used;
   for (const auto& s : surfaces) used.insert(used.end(), s.nodeTags.begin(), s.nodeTags.end());
-  if (used.empty()) throw InputError(what + " holds no triangles");
+  if (used.empty()) {
+    throw InputError(what + " holds no triangles (a .geo geometry must be meshed first, e.g. gmsh -2)");
+  }
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
 

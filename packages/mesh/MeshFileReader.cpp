@@ -9,6 +9,7 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -25,6 +26,19 @@ void requireReadableFile(const std::string& path, const std::string& what) {
   if (!std::filesystem::is_regular_file(status)) throw InputError(what + " is not a regular file");
   if (!std::ifstream(path)) throw InputError(what + " cannot be opened for reading (check its permissions)");
   if (std::filesystem::file_size(path, ec) == 0) throw InputError(what + " is empty");
+}
+
+// gmsh hands a .msh file that does not start with '$' to its .geo script parser, which then reports a confusing
+// syntax error and, in gmsh 4.8, stays broken for the rest of the process. Catch that case here.
+void requireMshHeader(const std::string& path, const std::string& what) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension != ".msh") return;
+  std::ifstream in(path, std::ios::binary);
+  char first = 0;
+  while (in.get(first) && std::isspace(static_cast<unsigned char>(first))) {
+  }
+  if (first != '$') throw InputError(what + " is not a gmsh mesh: a .msh file starts with '$MeshFormat'");
 }
 
 // How many triangles share each edge, to tell the outer boundary (one) from interior lines (two).
@@ -85,6 +99,7 @@ void readPhysicalCurves(const GmshMesh& gmshMesh, MeshData& mesh, const std::str
 MeshData readMeshFile(const std::string& path) {
   const std::string what = "mesh file '" + path + "'";
   requireReadableFile(path, what);
+  requireMshHeader(path, what);
   GmshSession gmsh("fracas-file");
   gmsh.run("cannot read " + what, [&] { gmsh::open(path); });
   MeshData result;

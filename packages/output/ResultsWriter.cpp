@@ -46,6 +46,27 @@ std::vector<double> paddedToThree(const std::vector<double>& xy) {
   return xyz;
 }
 
+// Column c of a rows x ncomp matrix.
+std::vector<double> column(const std::vector<double>& values, size_t ncomp, size_t c) {
+  std::vector<double> result(values.size() / ncomp);
+  for (size_t i = 0; i < result.size(); ++i) result[i] = values[i * ncomp + c];
+  return result;
+}
+
+// The shapes ParaView reads (see XdmfDocument.cpp), in the snapshot's paraview/ group.
+void writeParaviewCopies(const hdf5::Object& snapshot, const SnapshotField& field, const std::vector<double>& values,
+                         hsize_t rows) {
+  if (!isPlanarVector(field) && !isSplitIntoComponents(field)) return;
+  const hdf5::Object copies =
+      snapshot.contains("paraview") ? snapshot.openGroup("paraview") : snapshot.createGroup("paraview");
+  if (isPlanarVector(field)) {
+    copies.writeMatrix(field.name, paddedToThree(values), rows, 3);
+    return;
+  }
+  for (size_t c = 0; c < field.components.size(); ++c)
+    copies.writeMatrix(componentName(field, static_cast<int>(c)), column(values, field.components.size(), c), rows, 1);
+}
+
 bool isIndexName(const std::string& name) {
   return !name.empty() && name.size() <= 18 &&
          std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isdigit(c); });
@@ -152,11 +173,7 @@ void ResultsWriter::writeSnapshot(long step, double time) {
         dataset.setAttribute("components", field.components);
         dataset.setAttribute("location", locationName(field.location));
         record.fields.push_back(describe(field));
-        if (isPlanarVector(record.fields.back())) {
-          const hdf5::Object copies =
-              group.contains("paraview") ? group.openGroup("paraview") : group.createGroup("paraview");
-          copies.writeMatrix(field.name, paddedToThree(values[f]), rows, 3);
-        }
+        writeParaviewCopies(group, record.fields.back(), values[f], rows);
       }
     }
     file.close();

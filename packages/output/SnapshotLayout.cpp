@@ -18,6 +18,14 @@ bool isPlanarVector(const SnapshotField& field) {
   return field.location != Location::Global && field.components == std::vector<std::string>{"x", "y"};
 }
 
+bool isSplitIntoComponents(const SnapshotField& field) {
+  return field.components.size() > 1 && !isPlanarVector(field);
+}
+
+std::string componentName(const SnapshotField& field, int component) {
+  return field.name + "_" + field.components.at(component);
+}
+
 std::string locationName(Location where) {
   switch (where) {
     case Location::Node: return "node";

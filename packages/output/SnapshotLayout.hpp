@@ -5,7 +5,9 @@
 //   /mesh/triangles                    M x 3 int64 (node ids, counter-clockwise)
 //   /snapshots/NNNNNN                  group, attributes step (int64) and time (double)
 //   /snapshots/NNNNNN/<field>          entities x components double, attributes unit, components, location
-//   /snapshots/NNNNNN/paraview/<field> N x 3 copy of a planar vector field (components x, y), z = 0
+//   /snapshots/NNNNNN/paraview/...     copies in the shapes ParaView's XDMF readers all accept:
+//       <field>              entities x 3, a planar vector field (components x, y) with z = 0
+//       <field>_<component>  entities x 1, each component of any other field with several components
 #include "fracas/StateRegistry.hpp"
 
 #include <string>
@@ -33,6 +35,9 @@ std::string snapshotGroupName(long index);  // "NNNNNN", the name below /snapsho
 std::string snapshotGroupPath(long index);  // "/snapshots/NNNNNN"
 // Planar vectors (components exactly x, y of a node or element field) are shown as ParaView vectors.
 bool isPlanarVector(const SnapshotField& field);
+// Other fields with several components are shown as one scalar per component, named <field>_<component>.
+bool isSplitIntoComponents(const SnapshotField& field);
+std::string componentName(const SnapshotField& field, int component);
 
 // The names used for a field's location in the `location` attribute: "node", "element", "global".
 std::string locationName(Location where);

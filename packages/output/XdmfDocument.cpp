@@ -3,11 +3,12 @@
 #include <cstdio>
 #include <sstream>
 
-// How fields appear in ParaView (checked with ParaView 5.11's XDMF readers):
+// How fields appear in ParaView (checked with ParaView 5.11's "XDMF Reader" and its two Xdmf3 readers):
 // - a planar vector (x, y) is a Vector attribute read from the N x 3 copy in the snapshot's paraview/ group,
-//   because ParaView's vectors have three components and neither reader pads two;
-// - any other field with several components gives one Scalar attribute per component, named
-//   <field>_<component>, cut out of the field's dataset with a HyperSlab (no copy in the file);
+//   because ParaView's vectors have three components and no reader pads two;
+// - any other field with several components gives one Scalar attribute per component, <field>_<component>,
+//   read from its own N x 1 copy in paraview/: the Xdmf3 readers skip HyperSlab selections of the full
+//   dataset, which would have saved the copy;
 // - Global fields are Grid-centred and show up as field data.
 
 namespace fracas {
@@ -88,14 +89,10 @@ class Writer {
       out_ << "        </Attribute>\n";
     } else {
       for (int c = 0; c < ncomp; ++c) {
-        attributeStart(field.name + "_" + field.components[c], "Scalar", field.location);
-        // Start, stride and count of the column c of the rows x ncomp dataset.
-        out_ << "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << dims(rows, 1) << "\">\n"
-             << "            <DataItem Dimensions=\"3 2\" NumberType=\"Int\" Format=\"XML\">0 " << c << " 1 1 "
-             << rows << " 1</DataItem>\n";
-        heavyData("            ", dims(rows, ncomp), "Float", dataset);
-        out_ << "          </DataItem>\n"
-             << "        </Attribute>\n";
+        const std::string name = componentName(field, c);
+        attributeStart(name, "Scalar", field.location);
+        heavyData("          ", dims(rows, 1), "Float", group + "/paraview/" + name);
+        out_ << "        </Attribute>\n";
       }
     }
   }

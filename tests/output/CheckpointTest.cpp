@@ -76,8 +76,9 @@ TEST(Checkpoint, KeepsOnlyTheNewestFiles) {
     fixture.setState(step);
     writeCheckpoint(dir.path(), fixture.disc, fixture.registry, step, step * 1e-3, 2);
   }
-  if (fixture.disc.rank() == 0)
+  if (fixture.disc.rank() == 0) {
     EXPECT_EQ(filesIn(dir.path()), (std::vector<std::string>{"checkpoint_000000200.h5", "checkpoint_000000300.h5"}));
+  }
   fixture.spoil();
   EXPECT_EQ(readLatestCheckpoint(dir.path(), fixture.disc, fixture.registry).step, 300);
   expectKnownState(fixture, 300);

@@ -46,7 +46,14 @@ void expectSnapshotValues(const std::string& h5, const std::string& group, doubl
   ASSERT_EQ(energy.dims, (std::vector<hsize_t>{1, 2}));
   EXPECT_EQ(energy.values, (std::vector<double>{energyValue(0, shift), energyValue(1, shift)}));
 
-  // The padded copy that ParaView reads as a vector.
+  // The copies that ParaView reads: each stress component alone, and the velocity padded to three.
+  const char* components[] = {"xx", "yy", "xy"};
+  for (int c = 0; c < 3; ++c) {
+    const auto column = readDoubles(h5, group + "/paraview/stress_" + components[c]);
+    ASSERT_EQ(column.dims, (std::vector<hsize_t>{mesh.triangles.size(), 1}));
+    for (size_t e = 0; e < mesh.triangles.size(); ++e) EXPECT_EQ(column.values[e], stressValue(e, c, shift));
+  }
+  EXPECT_EQ(readDoubles(h5, group + "/paraview/energy_strain").values, std::vector<double>{energyValue(1, shift)});
   const auto padded = readDoubles(h5, group + "/paraview/velocity");
   ASSERT_EQ(padded.dims, (std::vector<hsize_t>{mesh.nodes.size(), 3}));
   for (size_t n = 0; n < mesh.nodes.size(); ++n) {

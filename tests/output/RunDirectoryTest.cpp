@@ -108,7 +108,9 @@ TEST(RunDirectory, ResumeNeedsAnInterruptedRunWithACheckpoint) {
   EXPECT_THROW(RunDirectory(out, RunDirectory::Mode::Resume, *worldComm()), InputError);  // an unfinished one
   if (worldComm()->getRank() == 0) writeText(out + ".running/checkpoints/checkpoint_000000004.h5", "");
   RunDirectory resumed(out, RunDirectory::Mode::Resume, *worldComm());
-  if (worldComm()->getRank() == 0) EXPECT_EQ(readText(resumed.workPath() + "/fields.h5"), "partial");
+  if (worldComm()->getRank() == 0) {
+    EXPECT_EQ(readText(resumed.workPath() + "/fields.h5"), "partial");
+  }
 }
 
 TEST(RunDirectory, ACommitCutOffHalfWayIsRepairedAtTheNextStart) {

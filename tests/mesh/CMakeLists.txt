@@ -1,0 +1,14 @@
+# Mesh package tests; the round-trip test writes its mesh files with gmsh directly.
+fracas_add_test(NAME test_mesh
+  SOURCES
+    GeneratedMeshTest.cpp
+    MeshBroadcastTest.cpp
+    MeshFileTest.cpp
+    MeshInputErrorTest.cpp
+    MeshQualityTest.cpp
+    PartitionTest.cpp
+    StructuredMeshTest.cpp
+    ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+  LABELS unit mesh
+  RANKS 1 2)
+target_link_libraries(test_mesh PRIVATE Gmsh::Gmsh)

@@ -1,0 +1,60 @@
+// partitionElements: every element in a part, no part empty, balanced, repeatable.
+#include "MeshTestSupport.hpp"
+#include "mesh/MeshBuilder.hpp"
+#include "mesh/Partition.hpp"
+
+#include <gtest/gtest.h>
+
+namespace fracas::test {
+namespace {
+
+MeshData gridMesh() {
+  auto list = rectangleList("structured", 3.0, 2.0, 0.05);  // 60 x 40 cells, 4800 triangles
+  return buildMesh(list, "");
+}
+
+TEST(Partition, PartsAreNonEmptyBalancedAndRepeatable) {
+  const MeshData mesh = gridMesh();
+  for (int parts : {2, 4}) {
+    const std::vector<int> part = partitionElements(mesh, parts);
+    ASSERT_EQ(part.size(), mesh.triangles.size());
+    std::vector<long long> sizes(parts, 0);
+    for (int p : part) {
+      ASSERT_GE(p, 0);
+      ASSERT_LT(p, parts);
+      ++sizes[p];
+    }
+    const double mean = static_cast<double>(mesh.triangles.size()) / parts;
+    for (int p = 0; p < parts; ++p) {
+      EXPECT_GT(sizes[p], 0) << "part " << p;
+      EXPECT_LT(std::abs(sizes[p] - mean), 0.2 * mean) << "part " << p << " of " << parts;
+    }
+    EXPECT_EQ(partitionElements(mesh, parts), part) << "same mesh, same partition";
+  }
+}
+
+TEST(Partition, GeneratedMeshIsBalancedToo) {
+  auto list = rectangleList("generate", 10.0, 10.0, 0.5);
+  list.set("Fine element size", 0.1);
+  addLine(list, "f", {{2.0, 5.0}, {8.0, 5.0}});
+  const MeshData mesh = buildMesh(list, "");
+  const std::vector<int> part = partitionElements(mesh, 4);
+  std::vector<long long> sizes(4, 0);
+  for (int p : part) ++sizes.at(p);
+  for (long long s : sizes) EXPECT_LT(std::abs(s - mesh.triangles.size() / 4.0), 0.2 * mesh.triangles.size() / 4.0);
+}
+
+TEST(Partition, OnePartNeedsNoMetis) {
+  const MeshData mesh = gridMesh();
+  EXPECT_EQ(partitionElements(mesh, 1), std::vector<int>(mesh.triangles.size(), 0));
+}
+
+TEST(Partition, MorePartsThanElementsIsAnInputError) {
+  MeshData mesh;
+  mesh.nodes = {{0, 0}, {1, 0}, {0, 1}};
+  mesh.triangles = {{0, 1, 2}};
+  EXPECT_THROW(partitionElements(mesh, 2), InputError);
+}
+
+}  // namespace
+}  // namespace fracas::test

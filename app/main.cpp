@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
       if (root) scene.printDerived(std::cout);
       return 0;
     }
-    if (root && !options.quiet) scene.printDerived(std::cout);
+    if (root && !options.quiet && !scene.settings().run.quiet) scene.printDerived(std::cout);
     const auto outcome = fracas::driver::runScene(scene, options);
     return outcome == fracas::driver::RunOutcome::Interrupted ? 130 : 0;
   } catch (const fracas::InputError& e) {

@@ -66,8 +66,7 @@ std::optional<std::vector<Edge>> pathAlongFirstEdge(const std::vector<Edge>& edg
   if (ends.size() != 2) return std::nullopt;
   auto path = pathFrom(edges, ends[0]);
   if (!path) return std::nullopt;
-  const bool firstKeepsDirection =
-      std::find(path->begin(), path->end(), edges[0]) != path->end();
+  const bool firstKeepsDirection = std::find(path->begin(), path->end(), edges[0]) != path->end();
   if (!firstKeepsDirection) {
     std::reverse(path->begin(), path->end());
     for (auto& e : *path) std::swap(e[0], e[1]);

@@ -52,15 +52,31 @@ Geometry buildGeometry(const Arrangement& a, double elementSize) {
   return g;
 }
 
-double longestPiece(const Arrangement& a) {
-  double longest = 0;
+// Distance to the lines, as gmsh measures it: to sample points on the curves, which must lie well within the
+// fine size. gmsh samples every curve of a Distance field equally often, so curves are grouped by the
+// sampling they need (powers of two) lest one long curve make every short one expensive.
+int distanceToLinesField(const GenerateSettings& s, const Geometry& g, const Arrangement& a) {
+  namespace field = gmsh::model::mesh::field;
+  std::map<double, std::vector<double>> curvesBySampling;
+  size_t curve = 0;
   for (const auto& path : a.linePaths) {
-    for (size_t k = 0; k + 1 < path.size(); ++k) {
+    for (size_t k = 0; k + 1 < path.size(); ++k, ++curve) {
       const Point &p = a.points[path[k]], &q = a.points[path[k + 1]];
-      longest = std::max(longest, std::hypot(q[0] - p[0], q[1] - p[1]));
+      const double needed = 4 * std::hypot(q[0] - p[0], q[1] - p[1]) / s.fineSize + 2;
+      curvesBySampling[std::exp2(std::ceil(std::log2(std::max(needed, 16.0))))].push_back(g.lineCurves[curve]);
     }
   }
-  return longest;
+  std::vector<double> fields;
+  for (const auto& [samples, curves] : curvesBySampling) {
+    const int distance = field::add("Distance");
+    field::setNumbers(distance, "CurvesList", curves);
+    field::setNumber(distance, "NumPointsPerCurve", samples);
+    fields.push_back(distance);
+  }
+  if (fields.size() == 1) return static_cast<int>(fields.front());
+  const int nearest = field::add("Min");
+  field::setNumbers(nearest, "FieldsList", fields);
+  return nearest;
 }
 
 // Size = fine size on the lines, growing linearly to the element size at the growth distance.
@@ -72,12 +88,8 @@ void setSizeField(const GenerateSettings& s, const Geometry& g, const Arrangemen
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
   if (g.lineCurves.empty()) return;  // MeshSizeMax alone gives the uniform size
   namespace field = gmsh::model::mesh::field;
-  const int distance = field::add("Distance");
-  field::setNumbers(distance, "CurvesList", std::vector<double>(g.lineCurves.begin(), g.lineCurves.end()));
-  // The distance is measured to sample points on the curves: sample well below the fine size.
-  field::setNumber(distance, "NumPointsPerCurve", std::ceil(4 * longestPiece(a) / s.fineSize) + 2);
   const int threshold = field::add("Threshold");
-  field::setNumber(threshold, "InField", distance);
+  field::setNumber(threshold, "InField", distanceToLinesField(s, g, a));
   field::setNumber(threshold, "SizeMin", s.fineSize);
   field::setNumber(threshold, "SizeMax", s.elementSize);
   field::setNumber(threshold, "DistMin", 0);

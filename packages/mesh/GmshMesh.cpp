@@ -123,8 +123,7 @@ GmshMesh::GmshMesh(const std::string& what) : what_(what) {
 long long GmshMesh::nodeId(std::size_t gmshTag, const std::string& where) const {
   const auto at = ids_.find(gmshTag);
   if (at == ids_.end()) {
-    throw InputError(what_ + ": node " + std::to_string(gmshTag) + " of a " + where +
-                     " is not a node of any triangle");
+    throw InputError(what_ + ": node " + std::to_string(gmshTag) + " of a " + where + " is not a node of any triangle");
   }
   return at->second;
 }

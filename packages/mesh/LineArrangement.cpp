@@ -48,8 +48,8 @@ class PointSet {
 };
 
 std::string segmentText(const Segment& s, const std::vector<Polyline>& lines) {
-  return "segment " + std::to_string(s.index) + " of line '" + lines[s.line].name + "' (" + pointText(s.a) +
-         " to " + pointText(s.b) + ")";
+  return "segment " + std::to_string(s.index) + " of line '" + lines[s.line].name + "' (" + pointText(s.a) + " to " +
+         pointText(s.b) + ")";
 }
 
 // Adds the cuts where segments p and q touch or cross; rejects collinear overlaps.
@@ -73,11 +73,11 @@ void cutAtIntersection(const Segment& p, const Segment& q, int ip, int iq, doubl
   const double et = tol / lp, eu = tol / lq;
   if (t < -et || t > 1 + et || u < -eu || u > 1 + eu) return;
   // Prefer an existing end point to a computed intersection: it is exact.
-  Point at{p.a[0] + t * dp[0], p.a[1] + t * dp[1]};
-  if (u <= eu) at = q.a;
-  else if (u >= 1 - eu) at = q.b;
-  else if (t <= et) at = p.a;
-  else if (t >= 1 - et) at = p.b;
+  const Point at = u <= eu       ? q.a
+                   : u >= 1 - eu ? q.b
+                   : t <= et     ? p.a
+                   : t >= 1 - et ? p.b
+                                 : Point{p.a[0] + t * dp[0], p.a[1] + t * dp[1]};
   const int point = points.add(at);
   cuts[ip].push_back({std::clamp(t, 0.0, 1.0), point});
   cuts[iq].push_back({std::clamp(u, 0.0, 1.0), point});
@@ -132,8 +132,7 @@ Arrangement arrangeLines(const Rectangle& domain, const std::vector<Polyline>& l
   }
   for (size_t i = 0; i < segments.size(); ++i) {
     for (size_t j = i + 1; j < segments.size(); ++j) {
-      cutAtIntersection(segments[i], segments[j], static_cast<int>(i), static_cast<int>(j), tol, points, cuts,
-                        lines);
+      cutAtIntersection(segments[i], segments[j], static_cast<int>(i), static_cast<int>(j), tol, points, cuts, lines);
     }
   }
 

@@ -27,7 +27,7 @@ Teuchos::ParameterList meshValidParameters() {
                     "edge length on the lines, <= Element size; 0 means Element size (generate)", 0.0);
   params::addDouble(valid, "Growth distance", 0.0, "m",
                     "distance from the lines over which the edge length grows linearly from Fine element size "
-                    "to Element size; 0 means 3 x Element size (generate)",
+                    "to Element size; 0 means 3 x Element size; steeper grading gives poorer triangles (generate)",
                     0.0);
   params::addString(valid, "File", "",
                     "mesh file (any format gmsh reads, e.g. .msh 2 or 4), relative to the scene file's folder "

@@ -32,7 +32,8 @@ void requireReadableFile(const std::string& path, const std::string& what) {
 // syntax error and, in gmsh 4.8, stays broken for the rest of the process. Catch that case here.
 void requireMshHeader(const std::string& path, const std::string& what) {
   std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (extension != ".msh") return;
   std::ifstream in(path, std::ios::binary);
   char first = 0;

@@ -36,8 +36,10 @@ MeshQuality checkMesh(const MeshData& mesh) {
   if (mesh.triangles.empty()) throw InputError("the mesh has no triangles");
   requireNodesExist(mesh);
   constexpr double big = std::numeric_limits<double>::max();
-  MeshQuality q{static_cast<long long>(mesh.triangles.size()), static_cast<long long>(mesh.nodes.size()),
-                big, big, 0.0, big, 0.0};
+  MeshQuality q{};
+  q.elements = static_cast<long long>(mesh.triangles.size());
+  q.nodes = static_cast<long long>(mesh.nodes.size());
+  q.minQuality = q.minEdge = q.minAltitude = big;
   long long degenerate = 0, inverted = 0;
   size_t firstBad = 0;
   bool firstBadInverted = false;

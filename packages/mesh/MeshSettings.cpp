@@ -23,8 +23,7 @@ constexpr double maxTriangles = 1e8;
 const std::set<std::string>& parametersUsedBy(const std::string& source) {
   static const std::map<std::string, std::set<std::string>> used = {
       {"generate",
-       {"Source", "x min", "x max", "y min", "y max", "Element size", "Fine element size", "Growth distance",
-        "Lines"}},
+       {"Source", "x min", "x max", "y min", "y max", "Element size", "Fine element size", "Growth distance", "Lines"}},
       {"structured", {"Source", "x min", "x max", "y min", "y max", "Element size"}},
       {"file", {"Source", "File"}},
   };
@@ -86,8 +85,7 @@ Polyline readLine(const std::string& name, const ParameterList& lineList, const 
   const std::string where = "line '" + name + "' (Scene->Mesh->Lines->" + name + ")";
   const auto& values = lineList.get<Teuchos::Array<double>>("Points");
   if (values.size() % 2 != 0) {
-    throw InputError(where + ": 'Points' holds " + std::to_string(values.size()) +
-                     " numbers; it needs x, y pairs");
+    throw InputError(where + ": 'Points' holds " + std::to_string(values.size()) + " numbers; it needs x, y pairs");
   }
   if (values.size() < 4) throw InputError(where + ": 'Points' needs at least 2 points (x0, y0, x1, y1)");
   const double tol = domain.tolerance();
@@ -96,8 +94,7 @@ Polyline readLine(const std::string& name, const ParameterList& lineList, const 
     Point p{values[i], values[i + 1]};
     const std::string which = "point " + std::to_string(i / 2) + " " + pointText(p) + " of " + where;
     if (!std::isfinite(p[0]) || !std::isfinite(p[1])) throw InputError(which + " is not finite");
-    if (p[0] < domain.xMin - tol || p[0] > domain.xMax + tol || p[1] < domain.yMin - tol ||
-        p[1] > domain.yMax + tol) {
+    if (p[0] < domain.xMin - tol || p[0] > domain.xMax + tol || p[1] < domain.yMin - tol || p[1] > domain.yMax + tol) {
       std::ostringstream box;
       box.precision(12);
       box << "[" << domain.xMin << ", " << domain.xMax << "] x [" << domain.yMin << ", " << domain.yMax << "]";
@@ -127,8 +124,8 @@ void rejectHugeMesh(double estimatedTriangles, const std::string& why) {
   if (estimatedTriangles <= maxTriangles) return;
   std::ostringstream msg;
   msg.precision(3);
-  msg << "Scene->Mesh would need about " << estimatedTriangles << " triangles (" << why
-      << "); the limit is " << maxTriangles << ": check the sizes and their units (metres)";
+  msg << "Scene->Mesh would need about " << estimatedTriangles << " triangles (" << why << "); the limit is "
+      << maxTriangles << ": check the sizes and their units (metres)";
   throw InputError(msg.str());
 }
 

@@ -28,8 +28,8 @@ std::vector<int> partitionElements(const MeshData& mesh, int parts) {
   if (parts < 1) throw RunError("partitionElements: " + std::to_string(parts) + " parts requested");
   if (parts == 1) return std::vector<int>(elements, 0);
   if (elements < parts) {
-    throw InputError("the mesh has " + std::to_string(elements) + " elements, too few for " +
-                     std::to_string(parts) + " ranks");
+    throw InputError("the mesh has " + std::to_string(elements) + " elements, too few for " + std::to_string(parts) +
+                     " ranks");
   }
   // METIS indexes the connectivity array with idx_t: 3 entries per element must fit.
   constexpr long long idxMax = std::numeric_limits<idx_t>::max();
@@ -63,8 +63,8 @@ std::vector<int> partitionElements(const MeshData& mesh, int parts) {
   const int status = METIS_PartMeshDual(&ne, &nn, offsets.data(), connectivity.data(), nullptr, nullptr, &ncommon,
                                         &nparts, nullptr, options, &edgeCut, elementPart.data(), nodePart.data());
   if (status != METIS_OK) {
-    throw RunError("METIS could not partition the mesh into " + std::to_string(parts) + " parts: " +
-                   metisStatus(status));
+    throw RunError("METIS could not partition the mesh into " + std::to_string(parts) +
+                   " parts: " + metisStatus(status));
   }
   // An empty part would leave a rank without elements, which the rest of Fracas does not expect.
   std::vector<long long> sizes(parts, 0);
@@ -72,8 +72,7 @@ std::vector<int> partitionElements(const MeshData& mesh, int parts) {
   for (int p = 0; p < parts; ++p) {
     if (sizes[p] == 0) {
       throw InputError("METIS left part " + std::to_string(p) + " of " + std::to_string(parts) +
-                       " empty: the mesh (" + std::to_string(elements) + " elements) is too small for that "
-                       "many ranks");
+                       " empty: the mesh (" + std::to_string(elements) + " elements) is too small for that many ranks");
     }
   }
   return std::vector<int>(elementPart.begin(), elementPart.end());

@@ -297,6 +297,13 @@ hid_t openOrCreate(const std::string& path, File::Mode mode) {
   Temp access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   if (!access.ok() || H5Pset_fclose_degree(access, H5F_CLOSE_SEMI) < 0)
     throw RunError("HDF5 could not set up file access for " + path + ": " + hdf5Reason());
+#if H5_VERSION_GE(1, 10, 7)
+  // Someone looking at fields.h5 during the run (ParaView, h5py) holds a lock on it that would make the next
+  // snapshot, and so the run, fail; some parallel file systems have no locks at all. We are the only writer,
+  // so HDF5's file locks protect nothing here.
+  if (H5Pset_file_locking(access, false, true) < 0)
+    throw RunError("HDF5 could not set up file access for " + path + ": " + hdf5Reason());
+#endif
   hid_t id = -1;
   if (mode == File::Mode::Create)
     id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);

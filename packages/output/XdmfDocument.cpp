@@ -1,6 +1,6 @@
 #include "output/XdmfDocument.hpp"
 
-#include <cstdio>
+#include <charconv>
 #include <sstream>
 
 // How fields appear in ParaView (checked with ParaView 5.11's "XDMF Reader" and its two Xdmf3 readers):
@@ -28,10 +28,11 @@ std::string escaped(const std::string& text) {
   return out;
 }
 
+// The shortest text that reads back as the same double.
 std::string exactly(double value) {
   char text[40];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
+  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+  return std::string(text, end);
 }
 
 const char* center(Location where) {

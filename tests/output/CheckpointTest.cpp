@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 namespace fracas::test {
 namespace {
@@ -147,6 +148,19 @@ TEST(Checkpoint, NoCheckpointIsAnInputError) {
   FieldFixture fixture(gridMesh(3, 2), worldComm());
   SharedTempDir dir(*worldComm(), "checkpoint-none");
   EXPECT_THROW(readLatestCheckpoint(dir.path(), fixture.disc, fixture.registry), InputError);
+}
+
+TEST(Checkpoint, AnUnreadableCheckpointIsARunErrorNamingIt) {
+  FieldFixture fixture(gridMesh(3, 2), worldComm());
+  SharedTempDir dir(*worldComm(), "checkpoint-broken");
+  const std::string file = dir.path() + "/checkpoint_000000003.h5";
+  if (fixture.disc.rank() == 0) std::ofstream(file) << "not an HDF5 file";
+  try {
+    readLatestCheckpoint(dir.path(), fixture.disc, fixture.registry);
+    ADD_FAILURE() << "a broken checkpoint was read";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -214,6 +218,43 @@ TEST(ResultsWriter, ResumeOnAnotherMeshOrWithoutAFileIsAnInputError) {
   const MeshData other = gridMesh(2, 2);
   FieldFixture otherFixture(other, worldComm());
   EXPECT_THROW(ResultsWriter(otherFixture.disc, otherFixture.registry, dir.path(), allOutput, 0), InputError);
+}
+
+TEST(ResultsWriter, ASnapshotSucceedsWhileSomeoneReadsTheFile) {
+  const MeshData mesh = gridMesh(3, 2);
+  FieldFixture fixture(mesh, worldComm());
+  SharedTempDir dir(*worldComm(), "reader");
+  ResultsWriter writer(fixture.disc, fixture.registry, dir.path(), allOutput);
+  const std::string h5 = dir.path() + "/fields.h5";
+  int reader = -1;
+  if (fixture.disc.rank() == 0) {  // the shared lock an HDF5 reader such as ParaView or h5py holds
+    reader = ::open(h5.c_str(), O_RDONLY);
+    ASSERT_GE(reader, 0);
+    ASSERT_EQ(::flock(reader, LOCK_SH | LOCK_NB), 0);
+  }
+  EXPECT_NO_THROW(writer.writeSnapshot(1, 0.125));
+  if (fixture.disc.rank() == 0) {
+    ::close(reader);
+    EXPECT_EQ(groupMembers(h5, "/snapshots"), std::vector<std::string>{"000000"});
+  }
+}
+
+TEST(ResultsWriter, AFileHdf5CannotUseIsARunErrorNamingIt) {
+  const MeshData mesh = gridMesh(3, 2);
+  FieldFixture fixture(mesh, worldComm());
+  SharedTempDir dir(*worldComm(), "broken");
+  ResultsWriter writer(fixture.disc, fixture.registry, dir.path(), allOutput);
+  const std::string h5 = dir.path() + "/fields.h5";
+  if (fixture.disc.rank() == 0) std::ofstream(h5) << "not an HDF5 file";
+  testing::internal::CaptureStderr();
+  try {
+    writer.writeSnapshot(1, 0.125);
+    ADD_FAILURE() << "a broken file was written to";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find(h5), std::string::npos) << e.what();
+  }
+  const std::string printed = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed.find("HDF5-DIAG"), std::string::npos) << printed;  // HDF5's own stack print stays off
 }
 
 }  // namespace

@@ -1,0 +1,87 @@
+"""Shared helpers for the tests that run the fracas executable (ctest passes --fracas and --mpirun)."""
+import argparse
+import hashlib
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import h5py
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCENES = os.path.join(HERE, "scenes")
+_options = None
+
+
+def options():
+    global _options
+    if _options is None:
+        parser = argparse.ArgumentParser()
+        parser.add_argument("--fracas", required=True)
+        parser.add_argument("--mpirun", default="mpirun")
+        parser.add_argument("unittest_args", nargs="*")
+        _options = parser.parse_args()
+        _options.fracas = os.path.abspath(_options.fracas)
+    return _options
+
+
+def run_fracas(args, ranks=1, cwd=None, timeout=300, check=False):
+    """Runs fracas (under mpirun) and returns the CompletedProcess with text output."""
+    o = options()
+    command = [o.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), o.fracas] + list(args)
+    result = subprocess.run(command, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+    if check and result.returncode != 0:
+        raise AssertionError(f"{' '.join(command)} failed ({result.returncode}):\n{result.stdout}\n{result.stderr}")
+    return result
+
+
+def scene_text(name):
+    with open(os.path.join(SCENES, name)) as f:
+        return f.read()
+
+
+def write_scene(directory, name, text):
+    path = os.path.join(directory, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def snapshots(h5_path):
+    """All snapshots of a results file: a list of (step, time, {field: array})."""
+    out = []
+    with h5py.File(h5_path, "r") as f:
+        for key in sorted(f["snapshots"].keys()):
+            g = f["snapshots"][key]
+            fields = {k: np.array(g[k]) for k in g if isinstance(g[k], h5py.Dataset)}
+            out.append((int(g.attrs["step"]), float(g.attrs["time"]), fields))
+    return out
+
+
+def tree_digest(directory):
+    """sha256 of every file under a directory, to show it was left untouched."""
+    digest = {}
+    for root, _, files in os.walk(directory):
+        for name in files:
+            path = os.path.join(root, name)
+            with open(path, "rb") as f:
+                digest[os.path.relpath(path, directory)] = hashlib.sha256(f.read()).hexdigest()
+    return digest
+
+
+def main():
+    o = options()
+    unittest.main(argv=[sys.argv[0]] + o.unittest_args, verbosity=2)
+
+
+class WorkDirTest(unittest.TestCase):
+    """Each test runs in a fresh temporary directory (results go to results/<scene name> below it)."""
+
+    def setUp(self):
+        self._tmp = tempfile.TemporaryDirectory(prefix="fracas-app-")
+        self.work = self._tmp.name
+
+    def tearDown(self):
+        self._tmp.cleanup()

@@ -1,0 +1,128 @@
+"""Bad input gets a clear message naming the cause and a non-zero exit, and never touches earlier results;
+a run that blows up is reported and leaves the earlier results intact as well."""
+import os
+import re
+import tempfile
+import unittest
+
+import harness
+
+
+class BadInput(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        # A finished earlier run whose results must survive everything below.
+        cls._tmp = tempfile.TemporaryDirectory(prefix="fracas-app-")
+        cls.work = cls._tmp.name
+        good = harness.write_scene(cls.work, "good.xml", harness.scene_text("features.xml"))
+        harness.run_fracas([good], cwd=cls.work, check=True)
+        cls.results = os.path.join(cls.work, "results", "features")
+        cls.before = harness.tree_digest(cls.results)
+        assert cls.before, "the good run wrote nothing"
+
+    @classmethod
+    def tearDownClass(cls):
+        cls._tmp.cleanup()
+
+    def refused(self, text, *expected, code=2, extra=()):
+        path = harness.write_scene(self.work, "bad.xml", text)
+        result = harness.run_fracas(list(extra) + [path], cwd=self.work)
+        message = result.stdout + result.stderr
+        self.assertEqual(result.returncode, code, message)
+        for word in expected:
+            self.assertRegex(message, re.escape(word))
+        self.assertEqual(harness.tree_digest(self.results), self.before, "earlier results were touched")
+        return message
+
+    def test_malformed_xml(self):
+        text = harness.scene_text("features.xml").replace("</ParameterList>\n</ParameterList>", "</ParameterList>")
+        self.refused(text[: len(text) // 2], "malformed XML")
+
+    def test_unknown_parameter_is_named_with_its_sublist_and_a_suggestion(self):
+        text = harness.scene_text("features.xml").replace('name="Poisson', 'name="Poison')
+        text = text.replace('"Mass damping"', '"Mass dampng"')
+        self.refused(text, "unknown parameter 'Mass dampng'", "Scene->Elasticity", "did you mean 'Mass damping'")
+
+    def test_unknown_sublist(self):
+        text = harness.scene_text("features.xml").replace('name="Initial Pulse"', 'name="Initial Pulses"')
+        self.refused(text, "unknown parameter 'Initial Pulses'", "in Scene")
+
+    def test_wrong_type(self):
+        text = harness.scene_text("features.xml").replace(
+            '<Parameter name="End time" type="double" value="0.6"/>',
+            '<Parameter name="End time" type="string" value="soon"/>')
+        self.refused(text, "'End time'", "Scene->Time", "type")
+
+    def test_out_of_range(self):
+        text = harness.scene_text("features.xml").replace(
+            '<Parameter name="Mass damping" type="double" value="0.5"/>',
+            '<Parameter name="Mass damping" type="double" value="-1"/>')
+        self.refused(text, "'Mass damping'", "Scene->Elasticity", "out of range")
+
+    def test_missing_mesh_file(self):
+        text = harness.scene_text("features.xml")
+        start, end = text.index('<ParameterList name="Mesh">'), text.index("<ParameterList name=\"Initial Stress\">")
+        text = text[:start] + ('<ParameterList name="Mesh"><Parameter name="Source" type="string" value="file"/>'
+                               '<Parameter name="File" type="string" value="no-such-mesh.msh"/></ParameterList>\n'
+                               ) + text[end:]
+        self.refused(text, "no-such-mesh.msh")
+
+    def test_broken_mesh_file(self):
+        with open(os.path.join(self.work, "broken.msh"), "w") as f:
+            f.write("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2 garbage\n")
+        text = harness.scene_text("features.xml")
+        start, end = text.index('<ParameterList name="Mesh">'), text.index("<ParameterList name=\"Initial Stress\">")
+        text = text[:start] + ('<ParameterList name="Mesh"><Parameter name="Source" type="string" value="file"/>'
+                               '<Parameter name="File" type="string" value="broken.msh"/></ParameterList>\n'
+                               ) + text[end:]
+        self.refused(text, "broken.msh")
+
+    def test_unstable_time_step_is_refused(self):
+        text = harness.scene_text("features.xml").replace(
+            '<Parameter name="End time" type="double" value="0.6"/>',
+            '<Parameter name="End time" type="double" value="0.6"/><Parameter name="Time step" type="double" '
+            'value="0.05"/>')
+        self.refused(text, "'Time step'", "exceeds the stable limit", "Force time step")
+
+    def test_unknown_boundary_and_output_field(self):
+        text = harness.scene_text("features.xml").replace('name="top"', 'name="roof"')
+        self.refused(text, "'roof'", "not a boundary of the mesh", "top")
+        text = harness.scene_text("features.xml").replace(
+            '<Parameter name="Interval" type="double" value="0.1"/>',
+            '<Parameter name="Interval" type="double" value="0.1"/>'
+            '<Parameter name="Fields" type="string" value="displacement, strain"/>')
+        self.refused(text, "'strain'", "available")
+
+    def test_two_ranks_report_the_error_too(self):
+        text = harness.scene_text("features.xml").replace('"Mass damping"', '"Mass dampng"')
+        path = harness.write_scene(self.work, "bad.xml", text)
+        result = harness.run_fracas([path], ranks=2, cwd=self.work)
+        self.assertNotEqual(result.returncode, 0)
+        self.assertIn("Mass dampng", result.stdout + result.stderr)
+
+    def test_forced_unstable_run_fails_and_keeps_earlier_results(self):
+        text = harness.scene_text("features.xml").replace(
+            '<Parameter name="End time" type="double" value="0.6"/>',
+            '<Parameter name="End time" type="double" value="0.6"/><Parameter name="Time step" type="double" '
+            'value="0.012"/><Parameter name="Force time step" type="bool" value="true"/>')
+        self.refused(text, "non-finite", "unstable", code=3)
+        self.assertTrue(os.path.isdir(self.results + ".failed"), "the failed run is not kept for inspection")
+
+
+class CommandLine(harness.WorkDirTest):
+    def test_help_version_and_usage(self):
+        self.assertIn("--check", harness.run_fracas(["--help"], cwd=self.work, check=True).stdout)
+        self.assertRegex(harness.run_fracas(["--version"], cwd=self.work, check=True).stdout, r"fracas \d+\.\d+")
+        self.assertEqual(harness.run_fracas([], cwd=self.work).returncode, 1)
+        self.assertEqual(harness.run_fracas(["--frobnicate", "x.xml"], cwd=self.work).returncode, 1)
+
+    def test_check_prints_the_derived_quantities_and_writes_nothing(self):
+        path = harness.write_scene(self.work, "s.xml", harness.scene_text("features.xml"))
+        out = harness.run_fracas(["--check", path], cwd=self.work, check=True).stdout
+        for word in ("elements", "min quality", "stable dt", "time step", "steps", "edge length"):
+            self.assertIn(word, out)
+        self.assertFalse(os.path.exists(os.path.join(self.work, "results")))
+
+
+if __name__ == "__main__":
+    harness.main()

@@ -1,0 +1,83 @@
+"""A run stopped at step N and restarted gives the same final fields as one uninterrupted run, bitwise; also
+when the stop is a real SIGTERM, and when the restart uses another rank count."""
+import os
+import signal
+import subprocess
+import time
+
+import numpy as np
+
+import harness
+
+
+def long_scene():
+    # The features scene, run longer so that a signal can arrive mid-run.
+    return harness.scene_text("features.xml").replace(
+        '<Parameter name="End time" type="double" value="0.6"/>',
+        '<Parameter name="End time" type="double" value="60"/>').replace(
+        '<Parameter name="Interval" type="double" value="0.1"/>',
+        '<Parameter name="Interval" type="double" value="10"/>')
+
+
+class Restart(harness.WorkDirTest):
+    def run_in(self, name, text, *args, ranks=1, check=True):
+        directory = os.path.join(self.work, name)
+        os.makedirs(directory, exist_ok=True)
+        path = harness.write_scene(directory, "s.xml", text)
+        result = harness.run_fracas(list(args) + [path], ranks=ranks, cwd=directory, check=check)
+        return directory, path, result
+
+    def final_fields(self, directory):
+        return harness.snapshots(os.path.join(directory, "results", "features", "fields.h5"))
+
+    def assert_same_snapshots(self, a, b):
+        self.assertEqual([s for s, _, _ in a], [s for s, _, _ in b])
+        for (_, ta, fa), (_, tb, fb) in zip(a, b):
+            self.assertEqual(ta, tb)
+            for name in fa:
+                self.assertTrue(np.array_equal(fa[name], fb[name]), f"{name} differs")
+
+    def test_stop_and_restart_is_bitwise_identical(self):
+        text = harness.scene_text("features.xml")
+        reference, _, _ = self.run_in("reference", text)
+        directory, path, stopped = self.run_in("stopped", text, "--stop-after", "77", check=False)
+        self.assertEqual(stopped.returncode, 130, stopped.stdout + stopped.stderr)
+        self.assertFalse(os.path.exists(os.path.join(directory, "results", "features")))
+        harness.run_fracas(["--restart", path], cwd=directory, check=True)
+        self.assert_same_snapshots(self.final_fields(reference), self.final_fields(directory))
+
+    def test_restart_on_another_rank_count(self):
+        text = harness.scene_text("features.xml")
+        reference, _, _ = self.run_in("reference", text)
+        directory, path, stopped = self.run_in("stopped", text, "--stop-after", "50", ranks=2, check=False)
+        self.assertEqual(stopped.returncode, 130, stopped.stdout + stopped.stderr)
+        harness.run_fracas(["--restart", path], ranks=1, cwd=directory, check=True)
+        self.assert_same_snapshots(self.final_fields(reference), self.final_fields(directory))
+
+    def test_sigterm_checkpoints_and_restart_completes(self):
+        text = long_scene()
+        reference, _, _ = self.run_in("reference", text)
+        directory = os.path.join(self.work, "signalled")
+        os.makedirs(directory)
+        path = harness.write_scene(directory, "s.xml", text)
+        o = harness.options()
+        process = subprocess.Popen([o.fracas, path], cwd=directory, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                   text=True)
+        time.sleep(1.0)
+        process.send_signal(signal.SIGTERM)
+        out, err = process.communicate(timeout=120)
+        if process.returncode == 0:
+            self.skipTest("the run finished before the signal arrived")
+        self.assertEqual(process.returncode, 130, out + err)
+        self.assertIn("--restart", out)
+        harness.run_fracas(["--restart", path], cwd=directory, check=True)
+        self.assert_same_snapshots(self.final_fields(reference), self.final_fields(directory))
+
+    def test_restart_without_checkpoint_is_refused(self):
+        _, path, result = self.run_in("nothing", harness.scene_text("features.xml"), "--restart", check=False)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("restart", (result.stdout + result.stderr).lower())
+
+
+if __name__ == "__main__":
+    harness.main()

@@ -30,11 +30,15 @@ GmshSession::GmshSession(const std::string& modelName) {
 }
 
 GmshSession::~GmshSession() {
+  // A destructor must not throw, and gmsh reports by throwing.
   try {
     gmsh::logger::stop();
   } catch (...) {
   }
-  gmsh::finalize();
+  try {
+    gmsh::finalize();
+  } catch (...) {
+  }
   sessionOpen = false;
 }
 

@@ -1,1 +1,4 @@
-
+# Google Benchmark harness: timings live here, never in pass/fail tests.
+find_package(benchmark REQUIRED)
+add_executable(bench_elastic bench_elastic.cpp)
+target_link_libraries(bench_elastic PRIVATE Fracas::fracas benchmark::benchmark)

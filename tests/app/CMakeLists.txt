@@ -8,3 +8,8 @@ endforeach()
 set_tests_properties(app_input_errors PROPERTIES LABELS "app;input")
 set_tests_properties(app_ranks PROPERTIES LABELS "app;mpi" PROCESSORS 2)
 set_tests_properties(app_restart PROPERTIES LABELS "app;restart;mpi" PROCESSORS 2)
+
+# docs/input.md is generated from the parameter declarations: it must be current.
+add_test(NAME docs_input_current
+         COMMAND sh -c "$<TARGET_FILE:fracas_app> --print-parameters | diff -u ${PROJECT_SOURCE_DIR}/docs/input.md -")
+set_tests_properties(docs_input_current PROPERTIES LABELS "app;docs")

@@ -40,7 +40,7 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
   params::validate(scene, sceneValidParameters(keysOf(modules)), "Scene");
   settings_ = parseSceneSettings(scene);
   material_ = parseMaterial(scene.sublist("Material"));
-  initialStress_ = parseInitialStress(scene.sublist("Initial Stress"));
+  initialStress_ = parseInitialStress(scene.sublist("Initial Stress"), material_);
 
   const std::string sceneDirectory = std::filesystem::path(path).parent_path().string();
   MeshData meshData = buildMeshOnRoot(scene.sublist("Mesh"), sceneDirectory, *comm);

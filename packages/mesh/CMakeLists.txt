@@ -2,6 +2,7 @@
 # (METIS) and broadcasts it.
 target_sources(fracas PRIVATE
   EdgePaths.cpp
+  FaultSplit.cpp
   GeneratedMesh.cpp
   GmshMesh.cpp
   GmshSession.cpp

@@ -64,9 +64,10 @@ ExplicitIntegrator::ExplicitIntegrator(const Discretization& mesh, std::vector<s
     m->addNodalDamping(dashpots_);
   }
   double anyDashpot = 0.0;
+  const auto dashpots = dashpots_;
   Kokkos::parallel_reduce(
       "fracas::any_dashpot", Kokkos::RangePolicy<ExecSpace>(0, n),
-      KOKKOS_LAMBDA(const int i, double& s) { s += std::abs(dashpots_(i, 0)) + std::abs(dashpots_(i, 1)); },
+      KOKKOS_LAMBDA(const int i, double& s) { s += std::abs(dashpots(i, 0)) + std::abs(dashpots(i, 1)); },
       anyDashpot);
   hasDashpots_ = anyDashpot > 0.0;
 

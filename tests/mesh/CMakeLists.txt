@@ -12,3 +12,10 @@ fracas_add_test(NAME test_mesh
   LABELS unit mesh
   RANKS 1 2)
 target_link_libraries(test_mesh PRIVATE Gmsh::Gmsh)
+
+# Splitting the mesh along a fault line (duplicate nodes on the minus side).
+fracas_add_test(NAME test_fault_split
+  SOURCES
+    test_fault_split.cpp
+    ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+  LABELS unit mesh)

@@ -3,3 +3,4 @@ fracas_add_test(NAME test_kinematics SOURCES test_kinematics.cpp ${main} LABELS 
 fracas_add_test(NAME test_waves SOURCES test_waves.cpp ${main} LABELS physics)
 fracas_add_test(NAME test_energy SOURCES test_energy.cpp ${main} LABELS physics)
 fracas_add_test(NAME test_time_step SOURCES test_time_step.cpp ${main} LABELS physics)
+fracas_add_test(NAME test_initial_stress SOURCES test_initial_stress.cpp ${main} LABELS physics RANKS 1 2)

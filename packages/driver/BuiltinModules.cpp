@@ -2,6 +2,7 @@
 
 #include "boundaries/BoundaryFactory.hpp"
 #include "elasticity/ElasticityFactory.hpp"
+#include "faults/FaultFactory.hpp"
 
 namespace fracas::driver {
 
@@ -9,6 +10,7 @@ ModuleRegistry builtinModules() {
   ModuleRegistry registry;
   elasticity::registerElasticityModules(registry);
   boundaries::registerBoundaryModules(registry);
+  faults::registerFaultModules(registry);
   return registry;
 }
 

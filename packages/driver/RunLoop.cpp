@@ -89,7 +89,9 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     }
     ResultsWriter writer(mesh, registry, directory.workPath(), settings.output.fields, resumeStep);
     EnergyLog energyLog(directory.workPath() + "/energy.csv", root, resumeStep);
+    for (const auto& m : integrator.modules()) m->openOutput(directory.workPath(), resumeStep);
     if (!options.restart) {
+      for (const auto& m : integrator.modules()) m->writeOutput(integrator.currentState(), 0, false);
       writer.writeSnapshot(0, 0.0);
       energyLog.append(0, 0.0, integrator.energy(), initialTotal);
     }
@@ -118,6 +120,7 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
         throw RunError(msg.str());
       }
       if (snapshot) writer.writeSnapshot(s, integrator.time());
+      for (const auto& m : integrator.modules()) m->writeOutput(integrator.currentState(), s, last);
       if (s % energyEvery == 0 || last) energyLog.append(s, integrator.time(), integrator.energy(), initialTotal);
       if (checkpointEvery > 0 && s % checkpointEvery == 0 && !last)
         writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep);

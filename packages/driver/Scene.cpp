@@ -44,6 +44,8 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
 
   const std::string sceneDirectory = std::filesystem::path(path).parent_path().string();
   MeshData meshData = buildMeshOnRoot(scene.sublist("Mesh"), sceneDirectory, *comm);
+  for (const auto& factory : modules.factories())
+    if (scene.isSublist(factory->key())) factory->prepareMesh(scene.sublist(factory->key()), meshData);
   quality_ = checkMesh(meshData);
   mesh_ = std::make_unique<Discretization>(meshData, partition(meshData, *comm), comm);
 
@@ -102,6 +104,9 @@ void Scene::printDerived(std::ostream& out) const {
       << "modules          ";
   for (size_t i = 0; i < moduleNames_.size(); ++i) out << (i ? ", " : "") << moduleNames_[i];
   out << "\noutput           " << settings_.output.directory << "\n";
+  for (const auto& m : integrator_->modules())
+    for (const auto& [name, value] : m->derivedQuantities())
+      out << std::left << std::setw(17) << name << value << "\n";
 }
 
 }  // namespace fracas::driver

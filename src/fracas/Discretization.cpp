@@ -64,6 +64,16 @@ Discretization::Discretization(const MeshData& mesh, const std::vector<int>& ele
   for (long long e = 0; e < numElements; ++e)
     for (long long n : mesh.triangles[e]) owner[n] = std::min(owner[n], elementPart[e]);
 
+  // Tied nodes follow their partner (repeat so that chains of ties settle).
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& tie : mesh.tiedNodes)
+      if (owner[tie[1]] != owner[tie[0]]) {
+        owner[tie[1]] = owner[tie[0]];
+        changed = true;
+      }
+  }
+
   std::vector<GO> ownedGids;
   for (long long n = 0; n < numNodes; ++n)
     if (owner[n] == me) ownedGids.push_back(n);

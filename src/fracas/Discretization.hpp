@@ -1,7 +1,8 @@
 #pragma once
 // The mesh after partitioning, as one rank sees it, with the Tpetra maps of the nodal state.
 //
-// Ownership: METIS partitions the elements; a node is owned by the lowest part among its elements. A rank keeps
+// Ownership: METIS partitions the elements; a node is owned by the lowest part among its elements (or by the
+// owner of the node it is tied to, see MeshData::tiedNodes). A rank keeps
 // every element that touches one of its owned nodes (plus its own METIS part), so the force on an owned node is
 // summed entirely on its owner, from per-element contributions in ascending global element order. That makes the
 // fields bitwise independent of the rank count; the price is that elements on a partition seam are computed

@@ -108,6 +108,8 @@ void ExplicitIntegrator::computeAccelerations(const StepState& state) {
   f_->putScalar(0.0);
   const NodalView f = nodal(*f_);
   for (const auto& m : modules_) m->addForces(state, f);
+  for (const auto& m : modules_)
+    if (m->hasCouplingForces()) m->addCouplingForces(state, f, mass_, dashpots_);
   const NodalView v = nodal(*v_), a = nodal(*a_);
   const auto mass = mass_;
   const auto c = dashpots_;

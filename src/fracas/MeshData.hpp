@@ -17,6 +17,9 @@ struct MeshData {
   // rectangles; physical-group names for files) and the embedded lines that later carry faults.
   std::map<std::string, std::vector<Edge>> boundaries;
   std::map<std::string, std::vector<Edge>> lines;
+  // Node pairs that must live on the same rank (the two sides of a split fault node): the second node of each
+  // pair is owned by the owner of the first.
+  std::vector<Edge> tiedNodes;
 };
 
 }  // namespace fracas

@@ -11,6 +11,8 @@
 
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace fracas {
 
@@ -64,6 +66,13 @@ class Module {
   // Adds this module's forces on owned nodes (dashpot forces excluded: see addNodalDamping).
   virtual void addForces(const StepState& state, NodalView forceOwned) = 0;
 
+  // Forces that respond to the sum of all other forces (split-node fault tractions), added after every module's
+  // addForces. `mass` and `dashpots` are the integrator's nodal mass and dashpots.
+  virtual void addCouplingForces(const StepState& state, NodalView forceOwned,
+                                 Kokkos::View<const double*, MemSpace> mass,
+                                 Kokkos::View<const double* [3], MemSpace> dashpots) {}
+  virtual bool hasCouplingForces() const { return false; }
+
   // Zeroes the prescribed components of owned velocities and accelerations.
   virtual void constrain(NodalView velocityOwned, NodalView accelerationOwned) const {}
 
@@ -72,6 +81,14 @@ class Module {
 
   // This rank's share of the module's energies.
   virtual void addEnergy(const StepState& state, EnergyLedger& ledger) const {}
+
+  // Module-specific output (fault time series, ...): opened once in the run's work directory, offered every step
+  // (the module keeps its own interval), closed at the end. Collective.
+  virtual void openOutput(const std::string& directory, long resumeAfterStep) {}
+  virtual void writeOutput(const StepState& state, long step, bool last) {}
+
+  // Derived quantities for --check, as (name, value with unit) lines; warnings start with "WARNING".
+  virtual std::vector<std::pair<std::string, std::string>> derivedQuantities() const { return {}; }
 };
 
 }  // namespace fracas

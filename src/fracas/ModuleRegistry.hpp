@@ -27,6 +27,9 @@ class ModuleFactory {
   virtual bool alwaysPresent() const { return false; }  // created even when the scene has no such sublist
   // The documented parameters of the sublist, for validation and docs/input.md.
   virtual Teuchos::ParameterList validParameters() const = 0;
+  // Before the mesh is partitioned: a module that changes the mesh (a fault splits its nodes) does it here.
+  // Called only when the scene has the sublist; create() is called afterwards with the same sublist.
+  virtual void prepareMesh(Teuchos::ParameterList& sublist, MeshData& mesh) const {}
   // Validates `sublist` (path "Scene->" + key()) and builds the modules it asks for (possibly none).
   virtual std::vector<std::unique_ptr<Module>> create(Teuchos::ParameterList& sublist,
                                                       const FactoryContext& context) const = 0;

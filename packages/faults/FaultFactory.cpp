@@ -1,0 +1,178 @@
+#include "faults/FaultFactory.hpp"
+
+#include "faults/FaultNodes.hpp"
+#include "faults/FaultParameters.hpp"
+#include "faults/RuptureScales.hpp"
+#include "faults/SplitNodeFault.hpp"
+#include "fracas/Errors.hpp"
+#include "mesh/FaultSplit.hpp"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace fracas::faults {
+
+namespace {
+
+std::string at(const FaultNode& node) {
+  std::ostringstream out;
+  out << "(" << node.position[0] << ", " << node.position[1] << ") m";
+  return out.str();
+}
+
+std::string number(double value, const std::string& unit) {
+  std::ostringstream out;
+  out.precision(5);
+  out << value << " " << unit;
+  return out.str();
+}
+
+// Resolved initial tractions at a fault node: shear along the tangent, normal (tension positive).
+std::pair<double, double> resolved(const InitialStress& s, const FaultNode& node) {
+  const auto& n = node.normal;
+  const auto t = s.traction(n[0], n[1]);
+  return {t[0] * node.tangent[0] + t[1] * node.tangent[1], t[0] * n[0] + t[1] * n[1]};
+}
+
+// The split line of a fault already cut by prepareMesh: plus ids from the line, minus ids from the ties.
+SplitLine splitLineOf(const MeshData& mesh, const std::string& name) {
+  std::map<long long, long long> minusOf;
+  for (const auto& tie : mesh.tiedNodes) minusOf[tie[0]] = tie[1];
+  SplitLine split;
+  const auto& edges = mesh.lines.at(name);
+  for (size_t k = 0; k <= edges.size(); ++k) {
+    const long long node = k < edges.size() ? edges[k][0] : edges.back()[1];
+    split.plus.push_back(node);
+    split.minus.push_back(minusOf.count(node) ? minusOf[node] : node);
+  }
+  return split;
+}
+
+// Peak friction of every fault node: f_s, lowered inside the nucleation patch.
+std::vector<double> peakFriction(const FaultSpec& spec, const std::vector<FaultNode>& nodes,
+                                 const InitialStress& stress, const std::string& where) {
+  std::vector<double> fs(nodes.size(), spec.staticFriction);
+  double center = 0.0;
+  const NucleationPatch& patch = spec.nucleation;
+  if (patch.enabled) {
+    size_t nearest = 0;
+    for (size_t k = 0; k < nodes.size(); ++k)
+      if (std::hypot(nodes[k].position[0] - patch.centerX, nodes[k].position[1] - patch.centerY) <
+          std::hypot(nodes[nearest].position[0] - patch.centerX, nodes[nearest].position[1] - patch.centerY))
+        nearest = k;
+    center = nodes[nearest].along;
+    const double distance =
+        std::hypot(nodes[nearest].position[0] - patch.centerX, nodes[nearest].position[1] - patch.centerY);
+    const double first = nodes.front().along - nodes.front().length, last = nodes.back().along + nodes.back().length;
+    if (distance > 0.5 * patch.length || center - 0.5 * patch.length < first || center + 0.5 * patch.length > last)
+      throw InputError("the nucleation patch of " + where + " (centre (" + std::to_string(patch.centerX) + ", " +
+                       std::to_string(patch.centerY) + "), length " + std::to_string(patch.length) +
+                       " m) does not lie on the fault");
+  }
+  for (size_t k = 0; k < nodes.size(); ++k) {
+    const auto [tau0, sigmaN] = resolved(stress, nodes[k]);
+    if (!(sigmaN < 0.0))
+      throw InputError(where + " is not in compression at " + at(nodes[k]) + ": sigma_n = " + number(sigmaN, "Pa"));
+    const double ratio = std::abs(tau0) / -sigmaN;
+    double weight = 0.0;
+    if (patch.enabled) {
+      const double r = std::abs(nodes[k].along - center), half = 0.5 * patch.length;
+      if (!patch.tapered) {
+        weight = r <= half * (1.0 + 1e-9) ? 1.0 : 0.0;
+      } else {
+        const double w = patch.taperWidth, inner = half - 0.5 * w;
+        weight = r <= inner ? 1.0 : (r >= inner + w ? 0.0 : 0.5 * (1.0 + std::cos(M_PI * (r - inner) / w)));
+      }
+    }
+    if (weight > 0.0) {
+      const double nucleation = patch.peakFriction > 0.0 ? patch.peakFriction : 0.995 * ratio;
+      if (!(nucleation < ratio))
+        throw InputError("'Peak friction' of " + where + "->Nucleation (" + std::to_string(nucleation) +
+                         ") is not below tau0 / sigma_n = " + std::to_string(ratio) + " at " + at(nodes[k]));
+      fs[k] -= weight * (spec.staticFriction - nucleation);
+    } else if (ratio >= spec.staticFriction) {
+      throw InputError(where + " would slip at once at " + at(nodes[k]) + ": tau0 / sigma_n = " +
+                       std::to_string(ratio) + " is not below 'Static friction' " +
+                       std::to_string(spec.staticFriction) + " outside the nucleation patch");
+    }
+  }
+  return fs;
+}
+
+std::vector<std::pair<std::string, std::string>> derivedQuantities(const FaultSpec& spec,
+                                                                   const std::vector<FaultNode>& nodes,
+                                                                   const FactoryContext& context) {
+  const auto& m = context.material;
+  // Scales from the tractions at the middle of the fault.
+  const auto [tau0, sigmaN] = resolved(context.initialStress, nodes[nodes.size() / 2]);
+  const RuptureScales s = ruptureScales(m.shearModulus(), m.poissonsRatio, spec.staticFriction, spec.dynamicFriction,
+                                        spec.criticalSlip, -sigmaN, std::abs(tau0));
+  double length = 0.0;
+  for (const auto& n : nodes) length += n.length;
+  const double ds = length / nodes.size();
+  const double perR0 = s.processZone / ds;
+  const double cs = m.sWaveSpeed();
+  std::vector<std::pair<std::string, std::string>> d = {
+      {"fault", spec.name + " (" + spec.method + "), " + std::to_string(nodes.size()) + " split nodes"},
+      {"  sigma_n, tau0", number(-sigmaN / 1e6, "MPa") + ", " + number(std::abs(tau0) / 1e6, "MPa")},
+      {"  S", number(s.sRatio, "")},
+      {"  R0", number(s.processZone, "m")},
+      {"  L_c", number(s.nucleationLength, "m")},
+      {"  L_trans", number(s.transitionLength, "m")},
+      {"  c_s, c_R, c_p", number(cs, "m/s") + ", " + number(rayleighRatio(m.poissonsRatio) * cs, "m/s") + ", " +
+                              number(m.pWaveSpeed(), "m/s")},
+      {"  R0 / ds", number(perR0, "elements (ds = " + number(ds, "m") + ")")}};
+  if (perR0 < 5.0)
+    d.push_back({"  WARNING", "only " + number(perR0, "") + " elements resolve R0 (below 5): results will be "
+                                                                 "mesh-dependent"});
+  return d;
+}
+
+class FaultFactory : public ModuleFactory {
+ public:
+  std::string key() const override { return "Faults"; }
+  std::string description() const override {
+    return "One sublist per fault, named after the mesh line (Scene->Mesh->Lines) it lies on. The mesh is split "
+           "along the line (fault tips inside the domain stay joined); the two sides interact by contact and "
+           "linear slip-weakening friction.";
+  }
+  Teuchos::ParameterList validParameters() const override { return faultValidParameters(); }
+
+  void prepareMesh(Teuchos::ParameterList& list, MeshData& mesh) const override {
+    for (auto it = list.begin(); it != list.end(); ++it) {
+      const std::string& name = list.name(it);
+      if (!list.entry(it).isList() || !mesh.lines.count(name)) {
+        std::string lines;
+        for (const auto& [line, edges] : mesh.lines) lines += (lines.empty() ? "" : ", ") + line;
+        throw InputError("'" + name + "' in Scene->Faults is not a line of the mesh (Scene->Mesh->Lines); lines: " +
+                         (lines.empty() ? "none" : lines));
+      }
+      const SplitLine split = splitAlongLine(mesh, name);
+      for (size_t k = 0; k < split.plus.size(); ++k)
+        if (split.plus[k] != split.minus[k]) mesh.tiedNodes.push_back({split.plus[k], split.minus[k]});
+    }
+  }
+
+  std::vector<std::unique_ptr<Module>> create(Teuchos::ParameterList& list,
+                                              const FactoryContext& context) const override {
+    std::vector<std::unique_ptr<Module>> modules;
+    for (auto it = list.begin(); it != list.end(); ++it) {
+      const std::string& name = list.name(it);
+      FaultSpec spec = parseFault(name, list.sublist(name));
+      auto nodes = faultNodes(context.mesh, splitLineOf(context.mesh, name));
+      if (nodes.empty()) throw InputError("fault '" + name + "' has no node to split (is it one element long?)");
+      auto fs = peakFriction(spec, nodes, context.initialStress, "fault '" + name + "'");
+      auto derived = derivedQuantities(spec, nodes, context);
+      modules.push_back(std::make_unique<SplitNodeFault>(std::move(spec), std::move(nodes), std::move(fs),
+                                                         std::move(derived)));
+    }
+    return modules;
+  }
+};
+
+}  // namespace
+
+void registerFaultModules(ModuleRegistry& registry) { registry.add(std::make_unique<FaultFactory>()); }
+
+}  // namespace fracas::faults

@@ -1,0 +1,32 @@
+#pragma once
+// A fault in the scene: one sublist of "Faults", named after the mesh line it lies on.
+#include <Teuchos_ParameterList.hpp>
+
+#include <string>
+
+namespace fracas::faults {
+
+struct NucleationPatch {
+  bool enabled = false;
+  double centerX = 0.0, centerY = 0.0;  // [m], projected on the fault
+  double length = 0.0;                  // [m]
+  double peakFriction = 0.0;            // f_s inside; 0: 0.995 tau0 / sigma_n at each node
+  bool tapered = true;                  // cosine ramp of width taperWidth centred on each patch edge
+  double taperWidth = 0.0;              // [m]
+};
+
+struct FaultSpec {
+  std::string name;  // also the mesh line
+  std::string method;
+  double staticFriction, dynamicFriction, criticalSlip;
+  double outputInterval;     // [s] between fault time-series records; 0: every output interval of the scene
+  double ruptureThreshold;   // [m/s] slip rate that marks the rupture time
+  NucleationPatch nucleation;
+};
+
+Teuchos::ParameterList faultValidParameters();
+Teuchos::ParameterList nucleationValidParameters();
+// Validates "Scene->Faults->NAME" and reads it; bad friction is an InputError naming the parameters.
+FaultSpec parseFault(const std::string& name, Teuchos::ParameterList& list);
+
+}  // namespace fracas::faults

@@ -86,7 +86,9 @@ std::vector<double> peakFriction(const FaultSpec& spec, const std::vector<FaultN
       }
     }
     if (weight > 0.0) {
-      const double nucleation = patch.peakFriction > 0.0 ? patch.peakFriction : 0.995 * ratio;
+      // Automatic: a tenth of the dynamic stress drop below tau0, enough to nucleate promptly.
+      const double nucleation =
+          patch.peakFriction > 0.0 ? patch.peakFriction : ratio - 0.1 * (ratio - spec.dynamicFriction);
       if (!(nucleation < ratio))
         throw InputError("'Peak friction' of " + where + "->Nucleation (" + std::to_string(nucleation) +
                          ") is not below tau0 / sigma_n = " + std::to_string(ratio) + " at " + at(nodes[k]));

@@ -27,7 +27,8 @@ Teuchos::ParameterList nucleationValidParameters() {
   params::addDouble(valid, "Center y", 0.0, "m", "Patch centre, y (projected on the fault).");
   params::addDouble(valid, "Length", 0.0, "m", "Patch length along the fault (> 0).", 0.0);
   params::addDouble(valid, "Peak friction", 0.0, "-",
-                    "f_s inside the patch, below tau0 / sigma_n; 0 picks 0.995 tau0 / sigma_n at each node.", 0.0);
+                    "f_s inside the patch, below tau0 / sigma_n; 0 picks f_d + 0.9 (tau0 / sigma_n - f_d) at each node, a tenth "
+                    "of the dynamic stress drop below tau0.", 0.0);
   params::addString(valid, "Shape", "tapered",
                     "abrupt: the paper's step at the patch edges (mesh-dependent effective length unless nodes sit "
                     "at the edges); tapered: a cosine ramp of Taper width centred on each edge.",

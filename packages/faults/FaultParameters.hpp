@@ -10,7 +10,7 @@ struct NucleationPatch {
   bool enabled = false;
   double centerX = 0.0, centerY = 0.0;  // [m], projected on the fault
   double length = 0.0;                  // [m]
-  double peakFriction = 0.0;            // f_s inside; 0: 0.995 tau0 / sigma_n at each node
+  double peakFriction = 0.0;            // f_s inside; 0: f_d + 0.9 (tau0 / sigma_n - f_d) at each node
   bool tapered = true;                  // cosine ramp of width taperWidth centred on each patch edge
   double taperWidth = 0.0;              // [m]
 };

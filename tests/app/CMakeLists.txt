@@ -1,6 +1,6 @@
 # Tests of the fracas executable: input errors, rank-count independence, checkpoint/restart.
 set(python /usr/bin/python3)
-foreach(name input_errors ranks restart)
+foreach(name input_errors ranks restart planar_ruptures)
   add_test(NAME app_${name}
            COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py --fracas $<TARGET_FILE:fracas_app>
                    --mpirun ${FRACAS_MPIEXEC})
@@ -13,3 +13,4 @@ set_tests_properties(app_restart PROPERTIES LABELS "app;restart;mpi" PROCESSORS 
 add_test(NAME docs_input_current
          COMMAND sh -c "$<TARGET_FILE:fracas_app> --print-parameters | diff -u ${PROJECT_SOURCE_DIR}/docs/input.md -")
 set_tests_properties(docs_input_current PROPERTIES LABELS "app;docs")
+set_tests_properties(app_planar_ruptures PROPERTIES LABELS "app;physics;faults")

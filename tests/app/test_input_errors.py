@@ -8,7 +8,9 @@ import unittest
 import harness
 
 
-class BadInput(unittest.TestCase):
+class InputErrorCase(unittest.TestCase):
+    """Runs a good scene once; every refused run must leave its results untouched."""
+
     @classmethod
     def setUpClass(cls):
         # A finished earlier run whose results must survive everything below.
@@ -34,6 +36,8 @@ class BadInput(unittest.TestCase):
         self.assertEqual(harness.tree_digest(self.results), self.before, "earlier results were touched")
         return message
 
+
+class BadInput(InputErrorCase):
     def test_malformed_xml(self):
         text = harness.scene_text("features.xml").replace("</ParameterList>\n</ParameterList>", "</ParameterList>")
         self.refused(text[: len(text) // 2], "malformed XML")
@@ -107,6 +111,44 @@ class BadInput(unittest.TestCase):
             'value="0.012"/><Parameter name="Force time step" type="bool" value="true"/>')
         self.refused(text, "non-finite", "unstable", code=3)
         self.assertTrue(os.path.isdir(self.results + ".failed"), "the failed run is not kept for inspection")
+
+
+class BadFaultInput(InputErrorCase):
+    """Bad friction and fault geometry, on the quick planar scene."""
+
+    def planar(self):
+        with open(os.path.join(harness.HERE, "..", "..", "input", "planar_s1.0_quick.xml")) as f:
+            return f.read()
+
+    def test_dynamic_friction_above_static(self):
+        text = self.planar().replace('name="Dynamic friction" type="double" value="0.2"',
+                                     'name="Dynamic friction" type="double" value="0.7"')
+        self.refused(text, "'Dynamic friction'", "exceeds 'Static friction'", "Scene->Faults->fault")
+
+    def test_non_positive_critical_slip(self):
+        text = self.planar().replace('name="Dc" type="double" value="0.45"', 'name="Dc" type="double" value="0"')
+        self.refused(text, "'Dc'", "must be positive")
+
+    def test_nucleation_patch_outside_the_fault(self):
+        text = self.planar().replace('<Parameter name="Center x" type="double" value="0"/>',
+                                     '<Parameter name="Center x" type="double" value="14500"/>')
+        self.refused(text, "nucleation patch", "does not lie on the fault")
+
+    def test_fault_leaving_the_domain(self):
+        text = self.planar().replace("{-15000, 0, -1546, 0, 1546, 0, 15000, 0}", "{-15000, 0, -1546, 0, 1546, 0, 25000, 0}")
+        self.refused(text, "'fault'", "outside the mesh rectangle")
+
+    def test_fault_on_no_line(self):
+        text = self.planar().replace('<ParameterList name="fault">\n      <Parameter name="Static',
+                                     '<ParameterList name="falt">\n      <Parameter name="Static')
+        self.refused(text, "'falt'", "not a line of the mesh")
+
+    def test_fault_that_would_slip_at_once(self):
+        text = self.planar().replace('name="Static friction" type="double" value="0.6"',
+                                     'name="Static friction" type="double" value="0.35"')
+        text = text.replace('name="Dynamic friction" type="double" value="0.2"',
+                            'name="Dynamic friction" type="double" value="0.1"')
+        self.refused(text, "would slip at once", "outside the nucleation patch")
 
 
 class CommandLine(harness.WorkDirTest):

@@ -1,6 +1,7 @@
 """The quick planar scenes of the paper without damage (PHYSICS-NOTES sections 5-7): the sub-Rayleigh one
 (S = 1.0) is bilateral and symmetric and stays below c_R; the supershear one (S = 0.7) goes beyond c_s and stays
 below c_p, with its transition within a factor 2 of L_trans; both close their energy budget within 1%."""
+import csv
 import json
 import os
 import shutil
@@ -16,6 +17,15 @@ L_TRANS_S07 = 9320.0
 INPUT = os.path.join(harness.HERE, "..", "..", "input")
 
 
+def friction_work(g):
+    """Work of friction from the fault time series alone: the integral over time of the sum over fault nodes of
+    shear traction x slip rate x the node's share of the fault length (trapezoidal in time)."""
+    along = np.array(g["nodes"][:, 2])
+    share = np.gradient(along) if len(along) > 1 else np.ones(1)
+    power = (np.array(g["shear_traction"]) * np.array(g["slip_rate"]) * share).sum(axis=1)
+    return float(np.trapz(power, np.array(g["time"])))
+
+
 def run_scene(work, name):
     shutil.copy(os.path.join(INPUT, name + ".xml"), work)
     harness.run_fracas(["--quiet", os.path.join(work, name + ".xml")], cwd=work, check=True, timeout=600)
@@ -23,9 +33,13 @@ def run_scene(work, name):
     with h5py.File(os.path.join(results, "faults.h5"), "r") as f:
         g = f["fault"]
         fault = {"x": np.array(g["nodes"][:, 0]), "rupture": np.array(g["rupture_time"]),
-                 "interval": float(np.diff(np.array(g["time"]))[:5].max()), "dt": None}
+                 "interval": float(np.diff(np.array(g["time"]))[:5].max()), "dt": None,
+                 "friction work": friction_work(g)}
     with open(os.path.join(results, "summary.json")) as f:
         summary = json.load(f)
+    with open(os.path.join(results, "energy.csv")) as f:
+        rows = list(csv.DictReader(f))
+    summary["fault friction"] = float(rows[-1]["fault friction"])
     fault["dt"] = summary["time_step_s"]
     return fault, summary
 
@@ -58,6 +72,10 @@ class PlanarRuptures(harness.WorkDirTest):
             self.assertLess(v - error, CR, "faster than c_R before any transition")
             self.assertGreater(v, 0.5 * CS)
         self.assertLess(abs(summary["energy_balance_relative_error"]), 0.01)
+        # The energy budget's friction entry is the integral of traction times slip rate.
+        print(f"friction work: ledger {summary['fault friction']:.4e}, from the time series "
+              f"{fault['friction work']:.4e} J/m")
+        self.assertLess(abs(fault["friction work"] / summary["fault friction"] - 1.0), 0.02)
 
     def test_supershear_transition(self):
         fault, summary = run_scene(self.work, "planar_s0.7_quick")

@@ -1,5 +1,7 @@
 #include "boundaries/BoundaryModules.hpp"
 
+#include "fracas/ViewHelpers.hpp"
+
 #include <Teuchos_CommHelpers.hpp>
 
 #include <map>
@@ -148,12 +150,7 @@ void AbsorbingModule::accumulate(const StepState& state) {
 }
 
 void AbsorbingModule::addEnergy(const StepState&, EnergyLedger& ledger) const {
-  const auto absorbed = absorbed_;
-  double total = 0.0;
-  Kokkos::parallel_reduce(
-      "fracas::sum_absorbed", Kokkos::RangePolicy<ExecSpace>(0, absorbed.extent(0)),
-      KOKKOS_LAMBDA(const int k, double& s) { s += absorbed(k); }, total);
-  ledger.add("absorbed at boundaries", EnergyKind::Dissipated, total);
+  ledger.add("absorbed at boundaries", EnergyKind::Dissipated, sumOf(absorbed_));
 }
 
 // ---- fixed boundaries -------------------------------------------------------------------------------------

@@ -29,6 +29,17 @@ struct ElementStrain {
   double E[3];  // xx, yy, xy (tensor component, not engineering)
 };
 
+// Node ids and shape-function gradients of element e.
+template <class Nodes, class Gradients>
+KOKKOS_INLINE_FUNCTION void loadElement(int e, const Nodes& nodes, const Gradients& gradN, int (&n)[3],
+                                        double (&g)[3][2]) {
+  for (int a = 0; a < 3; ++a) {
+    n[a] = nodes(e, a);
+    g[a][0] = gradN(e, a, 0);
+    g[a][1] = gradN(e, a, 1);
+  }
+}
+
 template <class NodalView>
 KOKKOS_INLINE_FUNCTION ElementStrain elementStrain(const double (&g)[3][2], const int (&n)[3], const NodalView& u) {
   ElementStrain s;
@@ -66,11 +77,7 @@ struct CstForceKernel {
   KOKKOS_INLINE_FUNCTION void operator()(const int e) const {
     double g[3][2];
     int n[3];
-    for (int a = 0; a < 3; ++a) {
-      n[a] = elementNodes(e, a);
-      g[a][0] = gradN(e, a, 0);
-      g[a][1] = gradN(e, a, 1);
-    }
+    loadElement(e, elementNodes, gradN, n, g);
     const ElementStrain s = elementStrain(g, n, u);
     double S[3];
     hookeStress(constants, s.E, S);

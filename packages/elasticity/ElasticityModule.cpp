@@ -4,6 +4,7 @@
 #include "fracas/Errors.hpp"
 #include "fracas/Gather.hpp"
 #include "fracas/Parameters.hpp"
+#include "fracas/ViewHelpers.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -95,29 +96,11 @@ void ElasticityModule::setup(const SetupContext& context) {
   if (damping_.stiffnessProportional > 0.0) {
     viscousPower_ = Kokkos::View<double*, MemSpace>("viscous power", ne);
     viscousDissipation_ = Kokkos::View<double*, MemSpace>("viscous dissipation", owned.extent(0));
-    registry.add({"stiffness damping dissipation", Location::Element, {"value"}, "J/m", false, true,
-                  [this](std::vector<double>& v) {
-                    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), viscousDissipation_);
-                    v.assign(h.data(), h.data() + h.extent(0));
-                  },
-                  [this](const std::vector<double>& v) {
-                    auto h = Kokkos::create_mirror_view(viscousDissipation_);
-                    for (size_t i = 0; i < v.size(); ++i) h(i) = v[i];
-                    Kokkos::deep_copy(viscousDissipation_, h);
-                  }});
+    registry.add(checkpointedField("stiffness damping dissipation", Location::Element, "J/m", viscousDissipation_));
   }
   if (damping_.massProportional > 0.0) {
     massDampingDissipation_ = Kokkos::View<double*, MemSpace>("mass damping dissipation", nOwned);
-    registry.add({"mass damping dissipation", Location::Node, {"value"}, "J/m", false, true,
-                  [this](std::vector<double>& v) {
-                    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), massDampingDissipation_);
-                    v.assign(h.data(), h.data() + h.extent(0));
-                  },
-                  [this](const std::vector<double>& v) {
-                    auto h = Kokkos::create_mirror_view(massDampingDissipation_);
-                    for (size_t i = 0; i < v.size(); ++i) h(i) = v[i];
-                    Kokkos::deep_copy(massDampingDissipation_, h);
-                  }});
+    registry.add(checkpointedField("mass damping dissipation", Location::Node, "J/m", massDampingDissipation_));
   }
 }
 
@@ -186,11 +169,7 @@ void ElasticityModule::addEnergy(const StepState& state, EnergyLedger& ledger) c
         const int e = owned(k);
         double g[3][2];
         int n[3];
-        for (int a = 0; a < 3; ++a) {
-          n[a] = nodes(e, a);
-          g[a][0] = gradN(e, a, 0);
-          g[a][1] = gradN(e, a, 1);
-        }
+        loadElement(e, nodes, gradN, n, g);
         const ElementStrain s = elementStrain(g, n, u);
         const double tr = s.E[0] + s.E[1];
         const double EE = s.E[0] * s.E[0] + s.E[1] * s.E[1] + 2.0 * s.E[2] * s.E[2];
@@ -199,13 +178,6 @@ void ElasticityModule::addEnergy(const StepState& state, EnergyLedger& ledger) c
       },
       strain);
   ledger.add("strain", EnergyKind::Stored, strain);
-  auto sumOf = [](const Kokkos::View<double*, MemSpace>& view) {
-    double total = 0.0;
-    Kokkos::parallel_reduce(
-        "fracas::sum", Kokkos::RangePolicy<ExecSpace>(0, view.extent(0)),
-        KOKKOS_LAMBDA(const int i, double& s) { s += view(i); }, total);
-    return total;
-  };
   if (damping_.stiffnessProportional > 0.0)
     ledger.add("stiffness damping", EnergyKind::Dissipated, sumOf(viscousDissipation_));
   if (damping_.massProportional > 0.0)
@@ -222,11 +194,7 @@ std::vector<double> ElasticityModule::ownedCauchyStress(const ConstNodalView& u)
     const int e = owned(k);
     double g[3][2];
     int n[3];
-    for (int a = 0; a < 3; ++a) {
-      n[a] = nodes(e, a);
-      g[a][0] = gradN(e, a, 0);
-      g[a][1] = gradN(e, a, 1);
-    }
+    loadElement(e, nodes, gradN, n, g);
     const ElementStrain s = elementStrain(g, n, uh);
     double S[3];
     hookeStress(constants_, s.E, S);

@@ -1,6 +1,7 @@
 #include "faults/SplitNodeFault.hpp"
 
 #include "fracas/Errors.hpp"
+#include "fracas/ViewHelpers.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 
@@ -159,12 +160,7 @@ void SplitNodeFault::accumulate(const StepState& state) {
 }
 
 void SplitNodeFault::addEnergy(const StepState&, EnergyLedger& ledger) const {
-  const auto work = work_;
-  double total = 0.0;
-  Kokkos::parallel_reduce(
-      "fracas::fault_work", Kokkos::RangePolicy<ExecSpace>(0, work.extent(0)),
-      KOKKOS_LAMBDA(const int k, double& s) { s += work(k); }, total);
-  ledger.add("fault friction", EnergyKind::Dissipated, total);
+  ledger.add("fault friction", EnergyKind::Dissipated, sumOf(work_));
 }
 
 std::vector<double> SplitNodeFault::ownedDiagnostics(const StepState& state) const {

@@ -1,0 +1,2 @@
+fracas_add_test(NAME test_cohesive_law SOURCES test_cohesive_law.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+                LABELS unit interfaces)

@@ -23,6 +23,11 @@
     <Parameter name="Depth" type="double" value="2000"/>
     <Parameter name="S ratio" type="double" value="0.7"/>
   </ParameterList>
+  <!-- Light Kelvin-Voigt damping, 0.2 x the time step, against grid-scale oscillation of the split nodes
+       (Day et al. 2005): without it the rupture time does not converge with the mesh (docs/accuracy.md). -->
+  <ParameterList name="Elasticity">
+    <Parameter name="Stiffness damping" type="double" value="0.00275"/>
+  </ParameterList>
   <ParameterList name="Faults">
     <ParameterList name="fault">
       <Parameter name="Static friction" type="double" value="0.6"/>

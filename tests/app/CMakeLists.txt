@@ -14,3 +14,7 @@ add_test(NAME docs_input_current
          COMMAND sh -c "$<TARGET_FILE:fracas_app> --print-parameters | diff -u ${PROJECT_SOURCE_DIR}/docs/input.md -")
 set_tests_properties(docs_input_current PROPERTIES LABELS "app;docs")
 set_tests_properties(app_planar_ruptures PROPERTIES LABELS "app;physics;faults")
+
+# The rupture-velocity analysis against synthetic rupture times with known answers (no fracas run).
+add_test(NAME rupture_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rupture_analysis.py)
+set_tests_properties(rupture_analysis PROPERTIES LABELS "unit;faults")

@@ -1,0 +1,209 @@
+#!/usr/bin/env python3
+"""Unit test of scripts/rupture_analysis.py on synthetic rupture times with known answers (no fracas needed).
+Run: /usr/bin/python3 tests/app/test_rupture_analysis.py"""
+import math
+import os
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import rupture_analysis as ra  # noqa: E402
+
+DS = 100.0  # grid spacing of the synthetic faults [m]
+DT = 0.005  # time step = sampling interval of the rupture time [s]
+
+
+def synthetic_fault(arrival, x_min=-12000.0, x_max=12000.0, ds=DS, dt=DT, quantise=True, end_time=10.0):
+    """A straight fault along x with nodes every ds; arrival(x) gives the rupture time (< 0: never).  With
+    quantise, the times are rounded up to the next time step, as fracas records them."""
+    x = np.arange(x_min, x_max + 0.5 * ds, ds)
+    nodes = np.column_stack([x, np.zeros_like(x), x - x_min])
+    t = np.array([arrival(xi) for xi in x], dtype=float)
+    if quantise:
+        ok = t >= 0
+        t[ok] = np.ceil(t[ok] / dt - 1e-9) * dt
+    steps = np.arange(int(round(end_time / dt)) + 1)
+    return ra.Fault("fault", nodes, steps * dt, steps, t, 1e-3)
+
+
+def piecewise(v1, v2, d, x0=0.0):
+    return lambda x: (abs(x - x0) / v1 if abs(x - x0) <= d else d / v1 + (abs(x - x0) - d) / v2)
+
+
+class ConstantVelocity(unittest.TestCase):
+    def check(self, v, regime, quantise=True):
+        fault = synthetic_fault(lambda x: abs(x) / v, quantise=quantise)
+        res = ra.analyse(fault, R0=1194.0, hypo=12000.0)
+        self.assertAlmostEqual(res["dt_s"], DT, places=12)
+        for sign in (+1, -1):
+            side = res["sides"][sign]
+            self.assertEqual(len(side["r"]), 121 if sign > 0 else 120)
+            ok = np.isfinite(side["v"])
+            self.assertTrue(ok.all())
+            # v back within the error bar, everywhere on both sides
+            miss = np.abs(side["v"] - v) > side["error"]
+            self.assertFalse(miss.any(), f"side {sign}: v = {side['v'][miss]} +- {side['error'][miss]}, true {v}")
+            if not quantise:
+                np.testing.assert_allclose(side["v"], v, rtol=1e-9)
+            self.assertTrue(all(g == regime for g in side["regime"]), set(side["regime"]))
+        return res
+
+    def test_sub_rayleigh(self):
+        res = self.check(0.8 * ra.C_S, ra.SUB_RAYLEIGH)
+        self.assertIsNone(res["sides"][+1]["transition"])
+        self.assertIsNone(res["sides"][-1]["transition"])
+        # the error bar is the sampling bound plus scatter, a few per cent here, not a blanket
+        self.assertLess(np.nanmax(res["sides"][+1]["error"]) / (0.8 * ra.C_S), 0.08)
+
+    def test_exact_times(self):
+        res = self.check(0.8 * ra.C_S, ra.SUB_RAYLEIGH, quantise=False)
+        self.assertLess(np.nanmax(res["sides"][+1]["error_smoothing"]), 1e-6)
+
+    def test_supershear(self):
+        res = self.check(1.5 * ra.C_S, ra.SUPERSHEAR)
+        # supershear from the hypocentre on: the transition is at the first node
+        self.assertEqual(res["sides"][+1]["transition"], 0.0)
+        self.assertEqual(res["sides"][-1]["transition"], DS)
+
+    def test_forbidden_zone_bar_reaches_cR_and_cs(self):
+        v = 0.96 * ra.C_S
+        fault = synthetic_fault(lambda x: abs(x) / v)
+        side = ra.analyse(fault, hypo=12000.0)["sides"][+1]
+        self.assertTrue(all(g == ra.FORBIDDEN for g in side["regime"]))
+        self.assertTrue(np.all(side["v"] - side["error"] <= ra.C_R + 1e-9))
+        self.assertTrue(np.all(side["v"] + side["error"] >= ra.C_S - 1e-9))
+
+    def test_hypocentre_detected_from_a_nucleation_patch(self):
+        x0, half = 700.0, 1500.0
+        fault = synthetic_fault(lambda x: 0.0 if abs(x - x0) <= half else (abs(x - x0) - half) / 2500.0 + DT)
+        self.assertAlmostEqual(ra.hypocentre(fault.s, fault.rupture_time), 12000.0 + x0)
+        side = ra.analyse(fault)["sides"][-1]
+        self.assertEqual(side["regime"][0], ra.NUCLEATION)  # simultaneous failure inside the patch
+        self.assertTrue(all(g == ra.NUCLEATION for g, r in zip(side["regime"], side["r"]) if r <= half))
+        self.assertTrue(all(g == ra.SUB_RAYLEIGH for g, r in zip(side["regime"], side["r"]) if r > half))
+        far = side["r"] > half + 5 * DS
+        self.assertTrue(np.all(np.abs(side["v"][far] - 2500.0) <= side["error"][far]))
+
+
+class SupershearTransition(unittest.TestCase):
+    def test_piecewise(self):
+        for d in (3000.0, 3050.0, 6420.0):
+            fault = synthetic_fault(piecewise(0.8 * ra.C_S, 1.5 * ra.C_S, d))
+            res = ra.analyse(fault, hypo=12000.0)
+            for sign in (+1, -1):
+                side = res["sides"][sign]
+                self.assertIsNotNone(side["transition"], (d, sign))
+                self.assertLessEqual(abs(side["transition"] - d), 2 * DS, (d, sign, side["transition"]))
+                before, after = side["r"] < d - 3 * DS, side["r"] > d + 3 * DS
+                self.assertTrue(all(side["regime"][i] == ra.SUB_RAYLEIGH for i in np.where(before)[0]))
+                self.assertTrue(all(side["regime"][i] == ra.SUPERSHEAR for i in np.where(after)[0]))
+                # far from the kink both velocities come back within their bars
+                self.assertTrue(np.all(np.abs(side["v"][before] - 0.8 * ra.C_S) <= side["error"][before]))
+                self.assertTrue(np.all(np.abs(side["v"][after] - 1.5 * ra.C_S) <= side["error"][after]))
+                # at the kink the smoothing error is large: the bar spans the forbidden zone c_R..c_s
+                k = int(np.argmin(np.abs(side["r"] - d)))
+                lo, hi = side["v"][k] - side["error"][k], side["v"][k] + side["error"][k]
+                self.assertLessEqual(lo, ra.C_R, (d, sign))
+                self.assertGreaterEqual(hi, ra.C_S, (d, sign))
+
+    def test_transient_supershear_is_not_a_transition(self):
+        # supershear between 3 and 5 km, sub-Rayleigh again beyond: it does not stay supershear
+        def arrival(x):
+            r = abs(x)
+            t = min(r, 3000.0) / 2600.0
+            t += max(0.0, min(r, 5000.0) - 3000.0) / 5000.0
+            return t + max(0.0, r - 5000.0) / 2600.0
+        res = ra.analyse(synthetic_fault(arrival), hypo=12000.0)
+        self.assertIsNone(res["sides"][+1]["transition"])
+        self.assertIsNone(res["sides"][-1]["transition"])
+
+    def test_daughter_crack(self):
+        # a daughter crack born at 4 km ahead of the sub-Rayleigh front runs backwards and forwards at 1.6 c_s
+        d, v1, v2 = 4000.0, 0.75 * ra.C_S, 1.6 * ra.C_S
+        born = 3300.0 / v1
+
+        def arrival(x):
+            r = abs(x)
+            return min(r / v1, born + abs(r - d) / v2)
+        res = ra.analyse(synthetic_fault(arrival), hypo=12000.0)
+        for sign in (+1, -1):
+            side = res["sides"][sign]
+            self.assertIsNotNone(side["transition"])
+            self.assertLessEqual(abs(side["transition"] - d), 2 * DS, side["transition"])
+
+
+class Unruptured(unittest.TestCase):
+    def test_arrested_and_gaps(self):
+        v = 0.7 * ra.C_S
+
+        def arrival(x):
+            if x > 6000.0:
+                return -1.0  # arrested at 6 km on the + side
+            if -4000.0 - 0.5 * DS < x < -4000.0 + 0.5 * DS:
+                return -1.0  # one node that never ruptured on the - side
+            return abs(x) / v
+        fault = synthetic_fault(arrival)
+        res = ra.analyse(fault, hypo=12000.0)
+        plus, minus = res["sides"][+1], res["sides"][-1]
+        self.assertAlmostEqual(plus["r"][-1], 6000.0)
+        self.assertLess(minus["r"][-1], 4000.0)  # the side stops before the unruptured node
+        for side in (plus, minus):
+            self.assertTrue(np.all(side["t"] >= 0))
+            self.assertTrue(np.all(np.abs(side["v"] - v) <= side["error"]))
+            self.assertIsNone(side["transition"])
+        tp, tm = ra.rupture_time_at(fault, 7000.0, hypo=12000.0)
+        self.assertTrue(math.isnan(tp) and math.isnan(tm))
+        tp, tm = ra.rupture_time_at(fault, 3000.0, hypo=12000.0)
+        self.assertAlmostEqual(tp, 3000.0 / v, delta=DT)
+        self.assertAlmostEqual(tm, 3000.0 / v, delta=DT)
+
+    def test_nothing_ruptured(self):
+        fault = synthetic_fault(lambda x: -1.0)
+        self.assertTrue(math.isnan(ra.hypocentre(fault.s, fault.rupture_time)))
+        res = ra.analyse(fault)
+        for side in res["sides"].values():
+            self.assertEqual(len(side["r"]), 0)
+            self.assertIsNone(side["transition"])
+
+    def test_first_arrival_from_slip_rate(self):
+        time = np.arange(5) * 0.1
+        rate = np.array([[0, 0, 0], [2e-3, 0, 0], [1, 1e-4, 0], [1, 5e-3, 0], [0, 0, 0]], dtype=float)
+        np.testing.assert_allclose(ra.first_arrival_from_slip_rate(time, rate, 1e-3), [0.1, 0.3, -1.0])
+
+
+class Symmetry(unittest.TestCase):
+    def test_interpolated_times(self):
+        v = 2500.0
+        fault = synthetic_fault(lambda x: abs(x - 50.0) / v, quantise=False)  # hypocentre between nodes
+        rows = ra.symmetry(fault, [0.0, 1234.0, 5555.0], hypo=12050.0)
+        for d, tp, tm, diff in rows[1:]:
+            self.assertAlmostEqual(tp, d / v, places=9)
+            self.assertAlmostEqual(tm, d / v, places=9)
+            self.assertAlmostEqual(diff, 0.0, places=9)
+        # an asymmetric rupture shows up as a time difference
+        fault = synthetic_fault(lambda x: x / 2000.0 if x > 0 else -x / 2500.0, quantise=False)
+        d, tp, tm, diff = ra.symmetry(fault, 4000.0, hypo=12000.0)[0]
+        self.assertAlmostEqual(diff, 4000.0 / 2000.0 - 4000.0 / 2500.0, places=9)
+
+
+class Files(unittest.TestCase):
+    def test_load_fault_from_h5(self):
+        import h5py
+        fault = synthetic_fault(lambda x: abs(x) / 2000.0)
+        with tempfile.TemporaryDirectory() as tmp:
+            with h5py.File(os.path.join(tmp, "faults.h5"), "w") as f:
+                g = f.create_group("main")
+                g["nodes"] = np.column_stack([fault.x, fault.y, fault.s])
+                g["time"], g["step"], g["rupture_time"] = fault.time, fault.step, fault.rupture_time
+                g.attrs["rupture_threshold"] = 1e-3
+            loaded = ra.load_fault(tmp)
+            self.assertEqual(loaded.name, "main")
+            self.assertAlmostEqual(loaded.dt, DT)
+            np.testing.assert_array_equal(loaded.rupture_time, fault.rupture_time)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -2,6 +2,7 @@
 
 #include "faults/FaultNodes.hpp"
 #include "faults/FaultParameters.hpp"
+#include "faults/PenaltyFault.hpp"
 #include "faults/RuptureScales.hpp"
 #include "faults/SplitNodeFault.hpp"
 #include "fracas/Errors.hpp"
@@ -153,6 +154,14 @@ class FaultFactory : public ModuleFactory {
       const SplitLine split = splitAlongLine(mesh, name);
       for (size_t k = 0; k < split.plus.size(); ++k)
         if (split.plus[k] != split.minus[k]) mesh.tiedNodes.push_back({split.plus[k], split.minus[k]});
+      // A penalty fault pairs nodes anywhere along it as it slides: keep the whole fault (both sides, tips) on
+      // one rank, tied to the first pair's minus node (a minus id, so splitLineOf's plus -> minus map holds).
+      const auto* method = list.sublist(name).getPtr<std::string>("Method");
+      size_t first = 0;
+      while (first < split.plus.size() && split.plus[first] == split.minus[first]) ++first;
+      if (method && *method == "penalty" && first < split.plus.size())
+        for (size_t k = 0; k < split.plus.size(); ++k)
+          if (k != first) mesh.tiedNodes.push_back({split.minus[first], split.plus[k]});
     }
   }
 
@@ -166,6 +175,12 @@ class FaultFactory : public ModuleFactory {
       if (nodes.empty()) throw InputError("fault '" + name + "' has no node to split (is it one element long?)");
       auto fs = peakFriction(spec, nodes, context.initialStress, "fault '" + name + "'");
       auto derived = derivedQuantities(spec, nodes, context);
+      if (spec.method == "penalty") {
+        const auto penalty = penaltyParameters(list.sublist(name), context.material);
+        modules.push_back(std::make_unique<PenaltyFault>(std::move(spec), penalty, splitLineOf(context.mesh, name),
+                                                         std::move(nodes), std::move(fs), std::move(derived)));
+        continue;
+      }
       modules.push_back(std::make_unique<SplitNodeFault>(std::move(spec), std::move(nodes), std::move(fs),
                                                          std::move(derived)));
     }

@@ -9,14 +9,22 @@ Teuchos::ParameterList faultValidParameters() {
   Teuchos::ParameterList valid("fault");
   params::addString(valid, "Method", "split nodes",
                     "split nodes: traction at split nodes (Andrews 1999; Day et al. 2005), no penalty, runs at the "
-                    "elastic time step.",
-                    {"split nodes"});
+                    "elastic time step. penalty: the two sides are separate surfaces held by a normal penalty and "
+                    "an elastic friction spring (the paper's FDEM), node-to-segment pairing that follows the slip; "
+                    "the penalty shortens the stable time step about 20 to 30 times.",
+                    {"split nodes", "penalty"});
   params::addDouble(valid, "Static friction", 0.6, "-", "Peak friction coefficient f_s.", 0.0);
   params::addDouble(valid, "Dynamic friction", 0.2, "-", "Residual friction coefficient f_d (below f_s).", 0.0);
   params::addDouble(valid, "Dc", 0.45, "m", "Slip-weakening distance D_c (> 0).", 0.0);
   params::addDouble(valid, "Output interval", 0.0, "s",
                     "Simulated time between records of the fault time series; 0: the scene's output interval.", 0.0);
   params::addDouble(valid, "Rupture threshold", 1e-3, "m/s", "Slip rate that marks the rupture time.", 0.0);
+  params::addDouble(valid, "Penalty factor", 1000.0, "-",
+                    "Method penalty only: normal penalty p^c = factor E (Young's modulus), stiffness p^c / h per "
+                    "unit fault length, h the element size at the node.", 0.0);
+  params::addDouble(valid, "Friction penalty factor", 1.0, "-",
+                    "Method penalty only: friction penalty p^f = factor p^c (1: a fault without cohesion; the "
+                    "paper's cohesive interfaces use tau_p / (2 C_II^p)).", 0.0);
   params::addSublist(valid, "Nucleation", "A patch of lowered peak friction that starts the rupture.");
   return valid;
 }
@@ -39,6 +47,11 @@ Teuchos::ParameterList nucleationValidParameters() {
 
 FaultSpec parseFault(const std::string& name, Teuchos::ParameterList& list) {
   const std::string where = "Scene->Faults->" + name;
+  // Penalty parameters would silently do nothing with another method (checked before the defaults fill in).
+  const auto* method = list.getPtr<std::string>("Method");
+  for (const char* p : {"Penalty factor", "Friction penalty factor"})
+    if (list.isParameter(p) && !(method && *method == "penalty"))
+      throw InputError("'" + std::string(p) + "' in " + where + " needs Method penalty");
   params::validate(list, faultValidParameters(), where);
   FaultSpec f;
   f.name = name;

@@ -1,6 +1,7 @@
 # Mesh package: builds the whole mesh on one rank (gmsh, structured grid or file), checks it, partitions it
 # (METIS) and broadcasts it.
 target_sources(fracas PRIVATE
+  DamageZoneSplit.cpp
   EdgePaths.cpp
   FaultSplit.cpp
   GeneratedMesh.cpp

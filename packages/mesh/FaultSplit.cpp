@@ -1,6 +1,7 @@
 #include "mesh/FaultSplit.hpp"
 
 #include "fracas/Errors.hpp"
+#include "mesh/MeshTopology.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -11,20 +12,9 @@ namespace fracas {
 
 namespace {
 
-using Triangle = std::array<long long, 3>;
-
-// Does triangle t have the directed side a->b? Triangles are counter-clockwise, so the third node is then on the
-// left of a->b (cross(b - a, c - a) > 0); a triangle holding b->a has it on the right. Exact, no round-off.
-bool hasSide(const Triangle& t, long long a, long long b) {
-  for (int k = 0; k < 3; ++k) {
-    if (t[k] == a && t[(k + 1) % 3] == b) return true;
-  }
-  return false;
-}
-
-bool holds(const Triangle& t, long long node) { return std::find(t.begin(), t.end(), node) != t.end(); }
-
-Edge sorted(long long a, long long b) { return {std::min(a, b), std::max(a, b)}; }
+using mesh::hasSide;
+using mesh::holds;
+using mesh::sorted;
 
 std::string at(const MeshData& mesh, long long node) {
   std::ostringstream s;

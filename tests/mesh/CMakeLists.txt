@@ -19,3 +19,10 @@ fracas_add_test(NAME test_fault_split
     test_fault_split.cpp
     ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
   LABELS unit mesh)
+
+# Splitting the damage zone (every edge there a cohesive interface, triangles with their own nodes).
+fracas_add_test(NAME test_damage_zone_split
+  SOURCES
+    test_damage_zone_split.cpp
+    ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+  LABELS unit mesh)

@@ -183,8 +183,8 @@ PenaltyParameters penaltyParameters(const Teuchos::ParameterList& list, const Ma
 PenaltyFault::PenaltyFault(FaultSpec spec, PenaltyParameters penalty, SplitLine line, std::vector<FaultNode> nodes,
                            std::vector<double> peakFriction,
                            std::vector<std::pair<std::string, std::string>> derived)
-    : spec_(std::move(spec)), penalty_(penalty), line_(std::move(line)), nodes_(std::move(nodes)),
-      peakFriction_(std::move(peakFriction)), derived_(std::move(derived)) {
+    : FaultModule(std::move(spec), std::move(nodes), std::move(peakFriction), std::move(derived)),
+      penalty_(penalty), line_(std::move(line)) {
   if (!(penalty_.normalPenalty > 0.0) || !(penalty_.frictionPenalty > 0.0))
     throw InputError("the penalties of fault '" + spec_.name + "' must be positive ('Penalty factor' and "
                      "'Friction penalty factor')");
@@ -504,7 +504,7 @@ void PenaltyFault::addEnergy(const StepState& state, EnergyLedger& ledger) const
 }
 
 std::vector<double> PenaltyFault::ownedDiagnostics(const StepState& state) const {
-  constexpr int columns = 5;
+  constexpr int columns = diagnosticColumns;
   std::vector<double> values(columns * mesh_->numOwnedNodes(), 0.0);
   if (!mine_) return values;
   auto lp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), linePlus_);
@@ -535,27 +535,6 @@ std::vector<double> PenaltyFault::ownedDiagnostics(const StepState& state) const
     row[4] = rupture(k);
   }
   return values;
-}
-
-void PenaltyFault::openOutput(const std::string& directory, long resumeAfterStep) {
-  if (mesh_->rank() == 0)
-    recorder_ = std::make_unique<FaultRecorder>(directory + "/faults.h5", spec_.name, nodes_, spec_.ruptureThreshold,
-                                                resumeAfterStep);
-}
-
-void PenaltyFault::writeOutput(const StepState& state, long step, bool last) {
-  if (recordEvery_ == 0)
-    recordEvery_ = spec_.outputInterval > 0.0 ? std::max(1L, std::lround(spec_.outputInterval / state.dt)) : 5;
-  if (step % recordEvery_ != 0 && !last) return;
-  const auto all = mesh_->gatherToRoot(Location::Node, 5, ownedDiagnostics(state));
-  if (mesh_->rank() != 0) return;
-  std::vector<double> values, rupture;
-  for (const auto& node : nodes_) {
-    const double* row = &all[5 * node.plus];
-    values.insert(values.end(), row, row + 4);
-    rupture.push_back(row[4]);
-  }
-  recorder_->append(step, state.time, values, rupture);
 }
 
 }  // namespace fracas::faults

@@ -24,10 +24,7 @@
 // Caveat: in long sliding of an undamped finite body, friction on a stiff penalty (p^c >~ 100 E) pumps its
 // vibrations into rattling on the fault more readily than split nodes do; light stiffness damping keeps it down
 // (tests/physics/test_penalty_fault.cpp). The rupture scenes (absorbing sides, metres of slip) do not show it.
-#include "faults/FaultNodes.hpp"
-#include "faults/FaultParameters.hpp"
-#include "faults/FaultRecorder.hpp"
-#include "fracas/Module.hpp"
+#include "faults/FaultModule.hpp"
 #include "mesh/FaultSplit.hpp"
 
 #include <Teuchos_ParameterList.hpp>
@@ -45,7 +42,7 @@ struct PenaltyParameters {
 // p^f = 'Friction penalty factor' p^c.
 PenaltyParameters penaltyParameters(const Teuchos::ParameterList& list, const Material& material);
 
-class PenaltyFault : public Module {
+class PenaltyFault : public FaultModule {
  public:
   // `line`: the fault line (plus and minus ids, tips included); `nodes`: its split pairs in the same order;
   // `peakFriction`: f_s of each split pair.
@@ -58,26 +55,18 @@ class PenaltyFault : public Module {
   void addForces(const StepState& state, NodalView force) override;
   void accumulate(const StepState& state) override;
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
-  void openOutput(const std::string& directory, long resumeAfterStep) override;
-  void writeOutput(const StepState& state, long step, bool last) override;
-  std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
 
   // Owned values, entity-major over the owned nodes (plus nodes carry them, others 0), as SplitNodeFault: slip,
   // slip rate (plus relative to the minus point facing it), shear and normal traction (tension positive; the
   // fault force on the plus node over its length, both passes), rupture time (-1 before).
-  std::vector<double> ownedDiagnostics(const StepState& state) const;
+  std::vector<double> ownedDiagnostics(const StepState& state) const override;
 
  private:
   void registerState(StateRegistry& registry);
   void computeTimeStep(const SetupContext& context);
 
-  FaultSpec spec_;
   PenaltyParameters penalty_;
   SplitLine line_;
-  std::vector<FaultNode> nodes_;
-  std::vector<double> peakFriction_;
-  std::vector<std::pair<std::string, std::string>> derived_;
-  const Discretization* mesh_ = nullptr;
   bool mine_ = false;  // this rank owns the fault
   TimeStepLimit limit_;
 
@@ -98,8 +87,6 @@ class PenaltyFault : public Module {
   Kokkos::View<double* [2], MemSpace> slaveForce_;  // last force on the plus side of each pairing
   Kokkos::View<double*, MemSpace> ruptureTime_;     // per split pair, from the plus side
   Kokkos::View<double* [2], MemSpace> lineForce_;   // fault force on line node j (plus: j, minus: nLine + j)
-  std::unique_ptr<FaultRecorder> recorder_;
-  long recordEvery_ = 0;
 };
 
 }  // namespace fracas::faults

@@ -22,11 +22,6 @@ View hostFilled(const std::string& label, size_t n, const std::function<typename
 
 }  // namespace
 
-SplitNodeFault::SplitNodeFault(FaultSpec spec, std::vector<FaultNode> nodes, std::vector<double> peakFriction,
-                               std::vector<std::pair<std::string, std::string>> derived)
-    : spec_(std::move(spec)), nodes_(std::move(nodes)), peakFriction_(std::move(peakFriction)),
-      derived_(std::move(derived)) {}
-
 void SplitNodeFault::setup(const SetupContext& context) {
   mesh_ = &context.mesh;
   const auto& owned = *mesh_->ownedNodeMap();
@@ -164,7 +159,7 @@ void SplitNodeFault::addEnergy(const StepState&, EnergyLedger& ledger) const {
 }
 
 std::vector<double> SplitNodeFault::ownedDiagnostics(const StepState& state) const {
-  constexpr int columns = 5;
+  constexpr int columns = diagnosticColumns;
   std::vector<double> values(columns * mesh_->numOwnedNodes(), 0.0);
   auto plus = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plus_);
   auto minus = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), minus_);
@@ -184,27 +179,6 @@ std::vector<double> SplitNodeFault::ownedDiagnostics(const StepState& state) con
     row[4] = rupture(k);
   }
   return values;
-}
-
-void SplitNodeFault::openOutput(const std::string& directory, long resumeAfterStep) {
-  if (mesh_->rank() == 0)
-    recorder_ = std::make_unique<FaultRecorder>(directory + "/faults.h5", spec_.name, nodes_, spec_.ruptureThreshold,
-                                                resumeAfterStep);
-}
-
-void SplitNodeFault::writeOutput(const StepState& state, long step, bool last) {
-  if (recordEvery_ == 0)
-    recordEvery_ = spec_.outputInterval > 0.0 ? std::max(1L, std::lround(spec_.outputInterval / state.dt)) : 5;
-  if (step % recordEvery_ != 0 && !last) return;
-  const auto all = mesh_->gatherToRoot(Location::Node, 5, ownedDiagnostics(state));
-  if (mesh_->rank() != 0) return;
-  std::vector<double> values, rupture;
-  for (const auto& node : nodes_) {
-    const double* row = &all[5 * node.plus];
-    values.insert(values.end(), row, row + 4);
-    rupture.push_back(row[4]);
-  }
-  recorder_->append(step, state.time, values, rupture);
 }
 
 }  // namespace fracas::faults

@@ -5,20 +5,13 @@
 // masses; the normal part is kept when compressive (contact) and dropped in tension (opening); the tangential
 // part is capped by linear slip-weakening friction mu(D) = f_s - (f_s - f_d) min(D, D_c) / D_c times the normal
 // traction, D being the accumulated slip path. No penalty: the elastic time step stays the limit.
-#include "faults/FaultNodes.hpp"
-#include "faults/FaultParameters.hpp"
-#include "faults/FaultRecorder.hpp"
-#include "fracas/Module.hpp"
-
-#include <memory>
+#include "faults/FaultModule.hpp"
 
 namespace fracas::faults {
 
-class SplitNodeFault : public Module {
+class SplitNodeFault : public FaultModule {
  public:
-  // `peakFriction` holds f_s of each node (the nucleation patch lowers it).
-  SplitNodeFault(FaultSpec spec, std::vector<FaultNode> nodes, std::vector<double> peakFriction,
-                 std::vector<std::pair<std::string, std::string>> derived);
+  using FaultModule::FaultModule;
   std::string name() const override { return "fault '" + spec_.name + "' (split nodes)"; }
 
   void setup(const SetupContext& context) override;
@@ -28,29 +21,16 @@ class SplitNodeFault : public Module {
                          Kokkos::View<const double* [3], MemSpace> dashpots) override;
   void accumulate(const StepState& state) override;
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
-  void openOutput(const std::string& directory, long resumeAfterStep) override;
-  void writeOutput(const StepState& state, long step, bool last) override;
-  std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
-
-  // Owned values, entity-major over the owned nodes (plus nodes carry them, others 0): slip, slip rate, shear
-  // traction, normal traction (tension positive), rupture time (-1 before).
-  std::vector<double> ownedDiagnostics(const StepState& state) const;
+  std::vector<double> ownedDiagnostics(const StepState& state) const override;
 
  private:
   void registerState(StateRegistry& registry);
 
-  FaultSpec spec_;
-  std::vector<FaultNode> nodes_;
-  std::vector<double> peakFriction_;
-  std::vector<std::pair<std::string, std::string>> derived_;
-  const Discretization* mesh_ = nullptr;
   // Owned pairs, in fault order.
   Kokkos::View<int*, MemSpace> plus_, minus_;
   Kokkos::View<double*, MemSpace> length_, fs_;
   Kokkos::View<double* [2], MemSpace> normal_, tangent_;
   Kokkos::View<double*, MemSpace> slipPath_, lastSlip_, tractionN_, tractionT_, ruptureTime_, work_;
-  std::unique_ptr<FaultRecorder> recorder_;
-  long recordEvery_ = 0;
 };
 
 }  // namespace fracas::faults

@@ -28,9 +28,9 @@ std::string faultScene(double halfDomain, double coarse, double fine, double gro
 // Slip along the fault (x, slip) on rank 0, in fault order.
 std::vector<std::pair<double, double>> faultSlip(driver::Scene& scene) {
   for (const auto& m : scene.integrator().modules())
-    if (auto* fault = dynamic_cast<const faults::SplitNodeFault*>(m.get())) {
+    if (auto* fault = dynamic_cast<const faults::FaultModule*>(m.get())) {
       const auto owned = fault->ownedDiagnostics(scene.integrator().currentState());
-      const auto all = scene.mesh().gatherToRoot(Location::Node, 5, owned);
+      const auto all = scene.mesh().gatherToRoot(Location::Node, faults::FaultModule::diagnosticColumns, owned);
       std::vector<std::pair<double, double>> slip;
       const auto& nodes = scene.mesh().rootNodes();
       for (size_t i = 0; i < nodes.size(); ++i)

@@ -1,0 +1,31 @@
+#include "faults/FaultModule.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fracas::faults {
+
+void FaultModule::openOutput(const std::string& directory, long resumeAfterStep) {
+  if (mesh_->rank() == 0)
+    recorder_ = std::make_unique<FaultRecorder>(directory + "/faults.h5", spec_.name, nodes_, spec_.ruptureThreshold,
+                                                resumeAfterStep);
+}
+
+void FaultModule::writeOutput(const StepState& state, long step, bool last) {
+  // Default interval: every 5 steps.
+  if (recordEvery_ == 0)
+    recordEvery_ = spec_.outputInterval > 0.0 ? std::max(1L, std::lround(spec_.outputInterval / state.dt)) : 5;
+  if (step % recordEvery_ != 0 && !last) return;
+  constexpr int columns = diagnosticColumns;
+  const auto all = mesh_->gatherToRoot(Location::Node, columns, ownedDiagnostics(state));
+  if (mesh_->rank() != 0) return;
+  std::vector<double> values, rupture;
+  for (const auto& node : nodes_) {
+    const double* row = &all[columns * node.plus];
+    values.insert(values.end(), row, row + 4);
+    rupture.push_back(row[4]);
+  }
+  recorder_->append(step, state.time, values, rupture);
+}
+
+}  // namespace fracas::faults

@@ -1,0 +1,43 @@
+#pragma once
+// What every fault method shares: its parameters and nodes, the --check lines, and the fault time series
+// (faults.h5, see FaultRecorder) written from each method's diagnostics at the fault's own interval.
+#include "faults/FaultNodes.hpp"
+#include "faults/FaultParameters.hpp"
+#include "faults/FaultRecorder.hpp"
+#include "fracas/Module.hpp"
+
+#include <memory>
+
+namespace fracas::faults {
+
+class FaultModule : public Module {
+ public:
+  // `peakFriction` holds f_s of each node (the nucleation patch lowers it).
+  FaultModule(FaultSpec spec, std::vector<FaultNode> nodes, std::vector<double> peakFriction,
+              std::vector<std::pair<std::string, std::string>> derived)
+      : spec_(std::move(spec)), nodes_(std::move(nodes)), peakFriction_(std::move(peakFriction)),
+        derived_(std::move(derived)) {}
+
+  void openOutput(const std::string& directory, long resumeAfterStep) override;
+  void writeOutput(const StepState& state, long step, bool last) override;
+  std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
+
+  // Owned values, entity-major over the owned nodes (plus nodes carry them, others 0): slip, slip rate, shear
+  // traction (the shear stress the fault carries, sigma0 . n . t when locked), normal traction (tension
+  // positive), rupture time (-1 before).
+  virtual std::vector<double> ownedDiagnostics(const StepState& state) const = 0;
+  static constexpr int diagnosticColumns = 5;
+
+ protected:
+  FaultSpec spec_;
+  std::vector<FaultNode> nodes_;
+  std::vector<double> peakFriction_;
+  std::vector<std::pair<std::string, std::string>> derived_;
+  const Discretization* mesh_ = nullptr;  // set by the method's setup
+
+ private:
+  std::unique_ptr<FaultRecorder> recorder_;
+  long recordEvery_ = 0;
+};
+
+}  // namespace fracas::faults

@@ -78,14 +78,23 @@ Discretization::Discretization(const MeshData& mesh, const std::vector<int>& ele
   for (long long n = 0; n < numNodes; ++n)
     if (owner[n] == me) ownedGids.push_back(n);
 
-  // Local elements: the own part, and every element that contributes to an owned node.
+  // Local elements: the own part, every element that contributes to an owned node, and the elements coupled to
+  // those through an interface.
+  std::vector<char> local(numElements, 0);
   std::vector<GO> localElements, ownedElementGids;
   for (long long e = 0; e < numElements; ++e) {
     const auto& t = mesh.triangles[e];
     const bool touchesOwned = owner[t[0]] == me || owner[t[1]] == me || owner[t[2]] == me;
-    if (elementPart[e] == me || touchesOwned) localElements.push_back(e);
+    local[e] = elementPart[e] == me || touchesOwned;
     if (elementPart[e] == me) ownedElementGids.push_back(e);
   }
+  std::vector<char> touching = local;
+  for (const auto& pair : mesh.coupledElements) {
+    if (touching[pair[0]]) local[pair[1]] = 1;
+    if (touching[pair[1]]) local[pair[0]] = 1;
+  }
+  for (long long e = 0; e < numElements; ++e)
+    if (local[e]) localElements.push_back(e);
 
   // Overlap: owned nodes first (same local ids as in the owned map), then ghosts in ascending id.
   globalToOverlap_.assign(numNodes, -1);

@@ -20,6 +20,9 @@ struct MeshData {
   // Node pairs that must live on the same rank (the two sides of a split fault node): the second node of each
   // pair is owned by the owner of the first.
   std::vector<Edge> tiedNodes;
+  // Element pairs coupled through an interface (cohesive joints of a damage zone): a rank that keeps one element
+  // for an owned node keeps the other too, so interface forces are summed on the owner like element forces.
+  std::vector<Edge> coupledElements;
 };
 
 }  // namespace fracas

@@ -2,6 +2,7 @@
 
 #include "elasticity/ElementFrequency.hpp"
 #include "fracas/Errors.hpp"
+#include "fracas/ViewHelpers.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 
@@ -14,15 +15,6 @@
 namespace fracas::faults {
 
 namespace {
-
-template <class View>
-View hostFilled(const std::string& label, size_t n, const std::function<typename View::value_type(size_t)>& value) {
-  View view(label, n);
-  auto h = Kokkos::create_mirror_view(view);
-  for (size_t k = 0; k < n; ++k) h(k) = value(k);
-  Kokkos::deep_copy(view, h);
-  return view;
-}
 
 std::string number(double value, const std::string& unit) {
   std::ostringstream out;

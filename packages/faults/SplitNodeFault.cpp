@@ -9,19 +9,6 @@
 
 namespace fracas::faults {
 
-namespace {
-
-template <class View>
-View hostFilled(const std::string& label, size_t n, const std::function<typename View::value_type(size_t)>& value) {
-  View view(label, n);
-  auto h = Kokkos::create_mirror_view(view);
-  for (size_t k = 0; k < n; ++k) h(k) = value(k);
-  Kokkos::deep_copy(view, h);
-  return view;
-}
-
-}  // namespace
-
 void SplitNodeFault::setup(const SetupContext& context) {
   mesh_ = &context.mesh;
   const auto& owned = *mesh_->ownedNodeMap();

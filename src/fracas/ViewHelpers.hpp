@@ -5,9 +5,20 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <functional>
 #include <string>
 
 namespace fracas {
+
+// A 1-D view of n values filled on the host by value(k).
+template <class View>
+View hostFilled(const std::string& label, size_t n, const std::function<typename View::value_type(size_t)>& value) {
+  View view(label, n);
+  auto h = Kokkos::create_mirror_view(view);
+  for (size_t k = 0; k < n; ++k) h(k) = value(k);
+  Kokkos::deep_copy(view, h);
+  return view;
+}
 
 // The sum of a 1-D view (this rank's share of an accumulated quantity).
 inline double sumOf(const Kokkos::View<double*, MemSpace>& view) {

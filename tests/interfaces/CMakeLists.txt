@@ -1,2 +1,4 @@
 fracas_add_test(NAME test_cohesive_law SOURCES test_cohesive_law.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
                 LABELS unit interfaces)
+fracas_add_test(NAME test_damage_parameters SOURCES test_damage_parameters.cpp
+                ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp LABELS unit interfaces)

@@ -1,6 +1,7 @@
 #pragma once
 // Explicit central differences in velocity-Verlet form, lumped mass, over the nodal state in Tpetra vectors:
-//   v += dt/2 a;  u += dt v;  import u (and v) to the ghosts;  f = sum of module forces;
+//   v += dt/2 a;  u += dt v;  import u (and v) to the ghosts;  f = sum of module forces, then the coupling
+//   forces that respond to that sum (split-node fault tractions);
 //   (M + dt/2 C) v_new = M v + dt/2 f;  a = (f - C v_new) / M
 // where C holds the nodal dashpots (absorbing boundaries, mass damping), treated with the trapezoidal rule so
 // they never limit the time step. Modules are called in a fixed order.

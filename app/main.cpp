@@ -4,6 +4,7 @@
 #include "driver/ParameterDocs.hpp"
 #include "driver/RunLoop.hpp"
 #include "driver/Scene.hpp"
+#include "driver/StopRequest.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Version.hpp"
 
@@ -76,6 +77,8 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  // From here on SIGINT/SIGTERM ask for a clean stop (checkpoint, exit 130) at the next step check.
+  fracas::driver::installStopHandlers();
   try {
     const auto modules = fracas::driver::builtinModules();
     fracas::driver::Scene scene(scenePath, modules, comm);

@@ -103,7 +103,7 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     const long checkpointEvery = stepsPer(settings.checkpoint.interval, dt, 0);
     constexpr long finiteCheckEvery = 100, signalCheckEvery = 20;
 
-    installStopHandlers();
+    installStopHandlers();  // the app installs them earlier; a host application may not have
     const auto start = Clock::now();
     auto lastProgress = start;
     const long firstStep = integrator.stepCount();

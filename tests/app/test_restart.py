@@ -5,6 +5,7 @@ import signal
 import subprocess
 import time
 
+import h5py
 import numpy as np
 
 import harness
@@ -63,7 +64,12 @@ class Restart(harness.WorkDirTest):
         o = harness.options()
         process = subprocess.Popen([o.fracas, path], cwd=directory, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                    text=True)
-        time.sleep(1.0)
+        # Signal once the run is stepping (its first snapshot exists), however slow the machine is.
+        first_snapshot = os.path.join(directory, "results", "features.running", "fields.h5")
+        deadline = time.time() + 60
+        while not os.path.exists(first_snapshot) and process.poll() is None and time.time() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.2)
         process.send_signal(signal.SIGTERM)
         out, err = process.communicate(timeout=120)
         if process.returncode == 0:
@@ -72,6 +78,24 @@ class Restart(harness.WorkDirTest):
         self.assertIn("--restart", out)
         harness.run_fracas(["--restart", path], cwd=directory, check=True)
         self.assert_same_snapshots(self.final_fields(reference), self.final_fields(directory))
+
+    def test_fault_scene_restart_continues_the_fault_time_series_bitwise(self):
+        with open(os.path.join(harness.HERE, "..", "..", "input", "planar_s1.0_quick.xml")) as f:
+            text = f.read()
+        reference, _, _ = self.run_in("reference", text, "--quiet")
+        directory, path, stopped = self.run_in("stopped", text, "--quiet", "--stop-after", "200", check=False)
+        self.assertEqual(stopped.returncode, 130, stopped.stdout + stopped.stderr)
+        harness.run_fracas(["--quiet", "--restart", path], cwd=directory, check=True)
+        series = []
+        for d in (reference, directory):
+            with h5py.File(os.path.join(d, "results", "planar_s1.0_quick", "faults.h5"), "r") as f:
+                series.append({k: np.array(f["fault"][k]) for k in
+                               ("time", "slip", "slip_rate", "shear_traction", "normal_traction", "rupture_time")})
+        for name in series[0]:
+            self.assertTrue(np.array_equal(series[0][name], series[1][name]), f"fault {name} differs")
+        a = harness.snapshots(os.path.join(reference, "results", "planar_s1.0_quick", "fields.h5"))
+        b = harness.snapshots(os.path.join(directory, "results", "planar_s1.0_quick", "fields.h5"))
+        self.assert_same_snapshots(a, b)
 
     def test_restart_without_checkpoint_is_refused(self):
         _, path, result = self.run_in("nothing", harness.scene_text("features.xml"), "--restart", check=False)

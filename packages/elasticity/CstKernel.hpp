@@ -63,6 +63,22 @@ KOKKOS_INLINE_FUNCTION void hookeStress(const ElasticConstants& c, const double 
   S[2] = 2.0 * c.mu * E[2];
 }
 
+// S = S0 + lambda tr(E) I + 2 mu E: the elastic 2nd Piola-Kirchhoff stress on top of the reference state.
+KOKKOS_INLINE_FUNCTION void referenceStateStress(const ElasticConstants& c, const double (&E)[3], double (&S)[3]) {
+  hookeStress(c, E, S);
+  S[0] += c.s0xx;
+  S[1] += c.s0yy;
+  S[2] += c.s0xy;
+}
+
+// P = F S (S symmetric, stored xx, yy, xy).
+KOKKOS_INLINE_FUNCTION void firstPiola(const double (&F)[2][2], const double (&S)[3], double (&P)[2][2]) {
+  P[0][0] = F[0][0] * S[0] + F[0][1] * S[2];
+  P[0][1] = F[0][0] * S[2] + F[0][1] * S[1];
+  P[1][0] = F[1][0] * S[0] + F[1][1] * S[2];
+  P[1][1] = F[1][0] * S[2] + F[1][1] * S[1];
+}
+
 template <class ExecSpace, class MemSpace, class ConstNodalView>
 struct CstForceKernel {
   using Slots = Kokkos::View<double* [2], MemSpace>;
@@ -80,10 +96,7 @@ struct CstForceKernel {
     loadElement(e, elementNodes, gradN, n, g);
     const ElementStrain s = elementStrain(g, n, u);
     double S[3];
-    hookeStress(constants, s.E, S);
-    S[0] += constants.s0xx;
-    S[1] += constants.s0yy;
-    S[2] += constants.s0xy;
+    referenceStateStress(constants, s.E, S);
     if (constants.stiffnessDamping > 0.0) {
       // dE/dt = sym(F^T dF/dt)
       double Fdot[2][2];
@@ -103,9 +116,8 @@ struct CstForceKernel {
       viscousPower(e) = area(e) * constants.stiffnessDamping *
                         (Sv[0] * Edot[0] + Sv[1] * Edot[1] + 2.0 * Sv[2] * Edot[2]);
     }
-    const auto& F = s.F;
-    const double P[2][2] = {{F[0][0] * S[0] + F[0][1] * S[2], F[0][0] * S[2] + F[0][1] * S[1]},
-                            {F[1][0] * S[0] + F[1][1] * S[2], F[1][0] * S[2] + F[1][1] * S[1]}};
+    double P[2][2];
+    firstPiola(s.F, S, P);
     const double A = area(e);
     for (int a = 0; a < 3; ++a) {
       cornerForces(3 * e + a, 0) = -A * (P[0][0] * g[a][0] + P[0][1] * g[a][1]);

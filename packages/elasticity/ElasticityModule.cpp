@@ -196,16 +196,12 @@ std::vector<double> ElasticityModule::ownedCauchyStress(const ConstNodalView& u)
     int n[3];
     loadElement(e, nodes, gradN, n, g);
     const ElementStrain s = elementStrain(g, n, uh);
-    double S[3];
-    hookeStress(constants_, s.E, S);
-    S[0] += constants_.s0xx;
-    S[1] += constants_.s0yy;
-    S[2] += constants_.s0xy;
+    double S[3], FS[2][2];
+    referenceStateStress(constants_, s.E, S);
+    firstPiola(s.F, S, FS);
     // sigma = F S F^T / det F
     const auto& F = s.F;
     const double J = F[0][0] * F[1][1] - F[0][1] * F[1][0];
-    const double FS[2][2] = {{F[0][0] * S[0] + F[0][1] * S[2], F[0][0] * S[2] + F[0][1] * S[1]},
-                             {F[1][0] * S[0] + F[1][1] * S[2], F[1][0] * S[2] + F[1][1] * S[1]}};
     values[3 * k + 0] = (FS[0][0] * F[0][0] + FS[0][1] * F[0][1]) / J;
     values[3 * k + 1] = (FS[1][0] * F[1][0] + FS[1][1] * F[1][1]) / J;
     values[3 * k + 2] = (FS[0][0] * F[1][0] + FS[0][1] * F[1][1]) / J;

@@ -193,45 +193,34 @@ Teuchos::RCP<const Map> Discretization::rootMapOf(Location where) const {
   return where == Location::Node ? rootNodes0_ : rootElements0_;
 }
 
-std::vector<double> Discretization::gatherToRoot(Location where, int ncomp, const std::vector<double>& owned) const {
-  const auto ownedMap = ownedMapOf(where);
-  const auto root = rootMapOf(where);
-  const size_t nOwned = ownedMap->getNodeNumElements();
-  if (owned.size() != nOwned * ncomp) throw std::logic_error("gatherToRoot: wrong number of owned values");
-  MultiVector source(ownedMap, ncomp), target(root, ncomp);
+std::vector<double> Discretization::transfer(const Teuchos::RCP<const Map>& from, const Teuchos::RCP<const Map>& to,
+                                             const Import& importer, int ncomp,
+                                             const std::vector<double>& values) const {
+  const size_t nFrom = from->getNodeNumElements(), nTo = to->getNodeNumElements();
+  if (values.size() != nFrom * ncomp) throw std::logic_error("Discretization: wrong number of values to transfer");
+  MultiVector source(from, ncomp), target(to, ncomp);
   {
     auto s = source.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (size_t i = 0; i < nOwned; ++i)
-      for (int c = 0; c < ncomp; ++c) s(i, c) = owned[i * ncomp + c];
+    for (size_t i = 0; i < nFrom; ++i)
+      for (int c = 0; c < ncomp; ++c) s(i, c) = values[i * ncomp + c];
   }
-  target.doImport(source, where == Location::Node ? *gatherNodes_ : *gatherElements_, Tpetra::INSERT);
-  const size_t nRoot = root->getNodeNumElements();
-  std::vector<double> values(nRoot * ncomp);
+  target.doImport(source, importer, Tpetra::INSERT);
+  std::vector<double> result(nTo * ncomp);
   auto t = target.getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (size_t i = 0; i < nRoot; ++i)
-    for (int c = 0; c < ncomp; ++c) values[i * ncomp + c] = t(i, c);
-  return values;
+  for (size_t i = 0; i < nTo; ++i)
+    for (int c = 0; c < ncomp; ++c) result[i * ncomp + c] = t(i, c);
+  return result;
+}
+
+std::vector<double> Discretization::gatherToRoot(Location where, int ncomp, const std::vector<double>& owned) const {
+  return transfer(ownedMapOf(where), rootMapOf(where), where == Location::Node ? *gatherNodes_ : *gatherElements_,
+                  ncomp, owned);
 }
 
 std::vector<double> Discretization::scatterFromRoot(Location where, int ncomp,
                                                     const std::vector<double>& rootValues) const {
-  const auto ownedMap = ownedMapOf(where);
-  const auto root = rootMapOf(where);
-  const size_t nRoot = root->getNodeNumElements();
-  if (rootValues.size() != nRoot * ncomp) throw std::logic_error("scatterFromRoot: wrong number of root values");
-  MultiVector source(root, ncomp), target(ownedMap, ncomp);
-  {
-    auto s = source.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (size_t i = 0; i < nRoot; ++i)
-      for (int c = 0; c < ncomp; ++c) s(i, c) = rootValues[i * ncomp + c];
-  }
-  target.doImport(source, where == Location::Node ? *scatterNodes_ : *scatterElements_, Tpetra::INSERT);
-  const size_t nOwned = ownedMap->getNodeNumElements();
-  std::vector<double> values(nOwned * ncomp);
-  auto t = target.getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (size_t i = 0; i < nOwned; ++i)
-    for (int c = 0; c < ncomp; ++c) values[i * ncomp + c] = t(i, c);
-  return values;
+  return transfer(rootMapOf(where), ownedMapOf(where),
+                  where == Location::Node ? *scatterNodes_ : *scatterElements_, ncomp, rootValues);
 }
 
 }  // namespace fracas

@@ -92,6 +92,9 @@ class Discretization {
   using Import = Tpetra::Import<LO, GO, Node>;
   Teuchos::RCP<const Map> ownedMapOf(Location where) const;
   Teuchos::RCP<const Map> rootMapOf(Location where) const;
+  // Entity-major values on `from` to `to` through `importer` (collective).
+  std::vector<double> transfer(const Teuchos::RCP<const Map>& from, const Teuchos::RCP<const Map>& to,
+                               const Import& importer, int ncomp, const std::vector<double>& values) const;
 
   Teuchos::RCP<const Import> overlapImport_;
   // Owned -> rank 0 (gather) and rank 0 -> owned (scatter), for nodes and for elements.

@@ -6,6 +6,7 @@
 
 #include <Tpetra_Core.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -41,6 +42,18 @@ inline std::vector<double> rootField(driver::Scene& scene, const std::string& na
   std::vector<double> owned;
   f->read(owned);
   return scene.mesh().gatherToRoot(f->location, f->numComponents(), owned);
+}
+
+// The largest nodal speed over `steps` steps from a fresh start (sampled every `every` steps and at the end).
+inline double peakSpeedOver(driver::Scene& scene, int steps, int every = 20) {
+  auto& integrator = scene.integrator();
+  integrator.initialize();
+  double peak = 0.0;
+  for (int s = 1; s <= steps; ++s) {
+    integrator.step();
+    if (s % every == 0 || s == steps) peak = std::max(peak, integrator.maxSpeed());
+  }
+  return peak;
 }
 
 inline std::string rectangle(double xmin, double xmax, double ymin, double ymax, double size,

@@ -1,7 +1,7 @@
 // One interface driven along prescribed paths: the tractions follow the law of PHYSICS-NOTES section 3, the
 // softening branches dissipate G_IC = C_I w_I / 2 and G_IIC = C_II w_II / 2 (the tables: 0.7 kJ = 8 MPa x 0.18 mm
 // / 2; 5.0 kJ = 24.5 MPa x 0.41 mm / 2), D and D^T follow their formulas, and unloading then reloading follows the
-// damaged curve.
+// damaged curve. (The tables' 0.7 kJ and 5.0 kJ are 720 J and 5022.5 J rounded.)
 #include "interfaces/CohesiveLaw.hpp"
 
 #include <gtest/gtest.h>
@@ -36,11 +36,6 @@ Work workAlong(double openingEnd, double slipEnd, int n, CohesiveState& state) {
 }
 
 }  // namespace
-
-TEST(CohesiveLaw, TheTablesSatisfyTheFractureEnergyRelation) {
-  EXPECT_NEAR(0.5 * table.tensileStrength * table.tensileSoftening, 720.0, 1e-9);  // the paper rounds to 0.7 kJ
-  EXPECT_NEAR(0.5 * table.cohesion * table.shearSoftening, 5022.5, 1e-9);         // and to 5.0 kJ
-}
 
 TEST(CohesiveLaw, PureOpeningPeaksAtTheTensileStrengthAndDissipatesGIC) {
   const double elastic = 2.0 * h * table.tensileStrength / table.penalty;

@@ -52,14 +52,7 @@ TEST(Faults, PrestressedFaultWithoutNucleationStaysAtRest) {
                  "", "<ParameterList name=\"Time\"><Parameter name=\"End time\" type=\"double\" value=\"1e9\"/>"
                      "</ParameterList>"),
       "fault-at-rest");
-  auto& integrator = scene->integrator();
-  integrator.initialize();
-  double peak = 0.0;
-  for (int s = 0; s < 5000; ++s) {
-    integrator.step();
-    if (s % 100 == 0) peak = std::max(peak, integrator.maxSpeed());
-  }
-  peak = std::max(peak, integrator.maxSpeed());
+  const double peak = test::peakSpeedOver(*scene, 5000);
   std::cout << "peak particle velocity " << peak << " m/s\n";
   EXPECT_LT(peak, 1e-6);
 }

@@ -47,14 +47,7 @@ TEST(InitialStress, PrestressedBodyWithNothingToSetItOffStaysAtRest) {
       "value=\"traction\"/></ParameterList></ParameterList>"
       "<ParameterList name=\"Time\"><Parameter name=\"End time\" type=\"double\" value=\"1e9\"/></ParameterList>";
   auto s = test::sceneFromText(scene, "at-rest");
-  auto& integrator = s->integrator();
-  integrator.initialize();
-  double peak = 0.0;
-  for (int step = 0; step < 5000; ++step) {
-    integrator.step();
-    if (step % 50 == 0) peak = std::max(peak, integrator.maxSpeed());
-  }
-  peak = std::max(peak, integrator.maxSpeed());
+  const double peak = test::peakSpeedOver(*s, 5000);
   std::cout << "peak particle velocity " << peak << " m/s under a " << 1e-6 * 1700 * 9.8 * 1e4 << " MPa load\n";
   EXPECT_LT(peak, 1e-6);
 }

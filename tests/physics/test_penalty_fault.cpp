@@ -76,12 +76,7 @@ TEST(PenaltyFault, PrestressedFaultWithoutNucleationStaysAtRest) {
   const auto limit = integrator.stableTimeStep();
   if (isRoot()) std::cout << "stable dt " << limit.dt << " s: " << limit.reason << "\n";
   EXPECT_NE(limit.reason.find("penalty fault"), std::string::npos) << "the penalty should set the time step";
-  integrator.initialize();
-  double peak = 0.0;
-  for (int s = 1; s <= 2000; ++s) {
-    integrator.step();
-    if (s % 20 == 0) peak = std::max(peak, integrator.maxSpeed());
-  }
+  const double peak = test::peakSpeedOver(*scene, 2000);
   if (isRoot()) std::cout << "peak speed over 2000 steps " << peak << " m/s\n";
   EXPECT_LT(peak, 1e-6);
   EXPECT_TRUE(integrator.allFinite());

@@ -5,6 +5,7 @@ target_sources(fracas PRIVATE
   fracas/Discretization.cpp
   fracas/Material.cpp
   fracas/EnergyLedger.cpp
+  fracas/Collectives.cpp
   fracas/ModuleRegistry.cpp
   fracas/ExplicitIntegrator.cpp
 )

@@ -26,7 +26,7 @@ function(fracas_add_test)
   endforeach()
 endfunction()
 
-foreach(dir core mesh output interfaces physics app install)
+foreach(dir core mesh output interfaces contact physics app install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,1 +1,1 @@
-target_sources(fracas PRIVATE ContactModule.cpp ContactFactory.cpp)
+target_sources(fracas PRIVATE ContactSurfaces.cpp TriangleSearch.cpp ContactModule.cpp ContactFactory.cpp)

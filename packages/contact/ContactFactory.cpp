@@ -3,8 +3,9 @@
 #include "contact/ContactModule.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"
+#include "faults/InterfaceFault.hpp"
+#include "interfaces/DamageZoneModule.hpp"
 
-#include <map>
 #include <sstream>
 
 namespace fracas::contact {
@@ -17,8 +18,15 @@ Teuchos::ParameterList contactValidParameters() {
   Teuchos::ParameterList valid("Contact");
   params::addString(valid, "Surfaces", "",
                     "Comma-separated mesh boundaries (Scene->Mesh boundary names or physical groups of a mesh file) "
-                    "whose nodes may touch each other's segments: at least two.");
-  params::addDouble(valid, "Penalty factor", 100.0, "-", "Normal and tangential penalty p = factor x E (over h).", 0.0);
+                    "whose nodes may touch each other's faces: none, or at least two.");
+  params::addBool(valid, "Broken interfaces", false,
+                  "Also search the faces of the damage zone's interfaces once they break, and of the faults inside "
+                  "the zone, so broken pieces and fault sides meet any element they slide or move into (needs "
+                  "Scene->Damage Zone). Each end's fixed pair hands over to the search once its two nodes are "
+                  "further apart than half the shortest interface edge at that vertex.");
+  params::addDouble(valid, "Penalty factor", 100.0, "-",
+                    "Normal and tangential penalty p = factor x E (over h) of every contact the search finds (below "
+                    "the interfaces' p^c, so the search barely shortens the stable step).", 0.0);
   params::addDouble(valid, "Static friction", 0.6, "-", "f_s of the contacts.", 0.0);
   params::addDouble(valid, "Dynamic friction", 0.6, "-", "f_d of the contacts (equal to f_s: constant friction).", 0.0);
   params::addDouble(valid, "Dc", 1e-3, "m", "Slip-weakening distance of the contacts (> 0).", 0.0);
@@ -34,59 +42,76 @@ std::vector<std::string> surfaceNames(const Teuchos::ParameterList& list, const 
       throw InputError("'" + name + "' in 'Surfaces' of " + kWhere + " is not a boundary of the mesh; "
                        "boundaries: " + known);
     }
-  if (names.size() < 2) throw InputError("'Surfaces' in " + std::string(kWhere) + " needs at least two boundaries");
+  if (names.size() == 1) throw InputError("'Surfaces' in " + std::string(kWhere) + " needs at least two boundaries");
+  if (names.empty() && !list.get<bool>("Broken interfaces"))
+    throw InputError(std::string(kWhere) + " searches nothing: name at least two 'Surfaces' or set 'Broken "
+                     "interfaces'");
   return names;
+}
+
+// The interface sets whose faces join the search: the damage zone's and those of the faults inside it.
+std::vector<interfaces::InterfaceSet*> brokenInterfaceSets(const FactoryContext& context) {
+  std::vector<interfaces::InterfaceSet*> sets;
+  if (context.created)
+    for (const auto& module : *context.created) {
+      if (auto* zone = dynamic_cast<interfaces::DamageZoneModule*>(module.get())) sets.push_back(&zone->interfaces());
+      if (auto* fault = dynamic_cast<faults::InterfaceFault*>(module.get())) sets.push_back(&fault->interfaces());
+    }
+  if (sets.empty())
+    throw InputError("'Broken interfaces' in " + std::string(kWhere) + " needs a Scene->Damage Zone");
+  return sets;
 }
 
 class ContactFactory : public ModuleFactory {
  public:
   std::string key() const override { return "Contact"; }
   std::string description() const override {
-    return "Contact search between boundaries that the fixed interface pairs do not cover: separate bodies or "
-           "fragments that meet after moving more than an element (node-to-segment penalty contact with friction, "
-           "binning search each step). Not needed for faults and damage zones whose pieces stay next to their "
-           "interface partners (docs/contact.md).";
+    return "Contact search for what the fixed interface pairs do not cover: separate bodies or fragments that meet "
+           "after moving more than an element, and (Broken interfaces) broken damage-zone pieces and fault sides "
+           "that slide past their partners (node-in-triangle search each step, penalty contact with friction). "
+           "Not needed while every piece stays next to its interface partners (docs/contact.md).";
   }
   Teuchos::ParameterList validParameters() const override { return contactValidParameters(); }
 
   void prepareMesh(Teuchos::ParameterList& list, MeshData& mesh) const override {
     params::validate(list, contactValidParameters(), kWhere);
-    // Every pairing reaches any surface node: keep them all on the rank of the first.
-    long long first = -1;
-    for (const auto& name : surfaceNames(list, mesh))
-      for (const auto& e : mesh.boundaries.at(name))
-        for (long long node : e) {
-          if (first < 0) first = node;
-          else if (node != first) mesh.tiedNodes.push_back({first, node});
-        }
+    surfaceNames(list, mesh);
   }
 
   std::vector<std::unique_ptr<Module>> create(Teuchos::ParameterList& list,
                                               const FactoryContext& context) const override {
-    const auto names = surfaceNames(list, context.mesh);
-    ContactParameters p{list.get<double>("Penalty factor") * context.material.youngsModulus,
-                        list.get<double>("Static friction"), list.get<double>("Dynamic friction"),
-                        list.get<double>("Dc")};
-    if (!(p.penalty > 0.0)) throw InputError("'Penalty factor' in " + std::string(kWhere) + " must be positive");
-    if (!(p.dynamicFriction <= p.staticFriction))
+    params::validate(list, contactValidParameters(), kWhere);
+    auto names = surfaceNames(list, context.mesh);
+    const double penalty = list.get<double>("Penalty factor") * context.material.youngsModulus;
+    const ContactFriction friction{list.get<double>("Static friction"), list.get<double>("Dynamic friction"),
+                                   list.get<double>("Dc")};
+    if (!(penalty > 0.0)) throw InputError("'Penalty factor' in " + std::string(kWhere) + " must be positive");
+    if (!(friction.dynamicFriction <= friction.staticFriction))
       throw InputError("'Dynamic friction' exceeds 'Static friction' in " + std::string(kWhere));
-    if (!(p.criticalSlip > 0.0)) throw InputError("'Dc' in " + std::string(kWhere) + " must be positive");
-    // Orient each segment as its triangle's counter-clockwise order: the body on its left.
-    std::map<std::pair<long long, long long>, bool> forward;  // (min, max) -> the triangle runs min -> max
-    for (const auto& t : context.mesh.triangles)
-      for (int c = 0; c < 3; ++c) {
-        const long long a = t[c], b = t[(c + 1) % 3];
-        forward[{std::min(a, b), std::max(a, b)}] = a < b;
-      }
-    std::vector<SurfaceSegment> segments;
+    if (!(friction.criticalSlip > 0.0)) throw InputError("'Dc' in " + std::string(kWhere) + " must be positive");
+    ContactSurfaces surfaces;
     for (size_t s = 0; s < names.size(); ++s)
-      for (const auto& e : context.mesh.boundaries.at(names[s])) {
-        const long long lo = std::min(e[0], e[1]), hi = std::max(e[0], e[1]);
-        const bool f = forward.at({lo, hi});
-        segments.push_back({f ? lo : hi, f ? hi : lo, static_cast<int>(s)});
+      surfaces.addBoundary(context.mesh, context.mesh.boundaries.at(names[s]), static_cast<int>(s), penalty);
+    std::vector<interfaces::InterfaceSet*> sets;
+    if (list.get<bool>("Broken interfaces")) {
+      sets = brokenInterfaceSets(context);
+      for (size_t s = 0; s < sets.size(); ++s) {
+        std::vector<InterfaceEdge> edges;
+        for (const auto& input : sets[s]->inputs()) edges.push_back(input.edge);
+        surfaces.addInterfaces(context.mesh, edges, static_cast<int>(s), penalty);
       }
+      names.push_back("broken interfaces");
+    }
+    surfaces.finish();
+    for (auto* set : sets) {
+      std::vector<std::array<double, 2>> radius(set->numGlobal());
+      for (size_t g = 0; g < radius.size(); ++g)
+        for (int k = 0; k < 2; ++k) radius[g][k] = surfaces.twinRadiusAt(set->endPoint(g, k));
+      set->enableHandover(std::move(radius));
+    }
     std::vector<std::unique_ptr<Module>> modules;
-    modules.push_back(std::make_unique<ContactModule>(std::move(segments), names, p));
+    modules.push_back(std::make_unique<ContactModule>(
+        std::move(surfaces), std::vector<const interfaces::InterfaceSet*>(sets.begin(), sets.end()), names, friction));
     return modules;
   }
 };

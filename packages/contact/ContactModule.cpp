@@ -1,12 +1,12 @@
 #include "contact/ContactModule.hpp"
 
+#include "contact/TriangleSearch.hpp"
+#include "fracas/Collectives.hpp"
+#include "fracas/EnergyLedger.hpp"
 #include "fracas/Errors.hpp"
-#include "fracas/ViewHelpers.hpp"
+#include "interfaces/InterfaceSet.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <map>
-#include <unordered_map>
 #include <sstream>
 
 namespace fracas::contact {
@@ -14,13 +14,20 @@ namespace fracas::contact {
 namespace {
 
 // Each pass carries half of a node's length: the two passes together make one spring per unit length.
-constexpr double passWeight = 0.5;
+constexpr double kPassWeight = 0.5;
+
+// The bookkeeping around the kernel (activation, search, scatter) runs on the host, on the same views.
+static_assert(Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible,
+              "the contact module's replicated state is host-side");
+
+constexpr int kStateComponents = 6;  // previous x, y, stick, slip path, friction work, active
 
 }  // namespace
 
-ContactModule::ContactModule(std::vector<SurfaceSegment> segments, std::vector<std::string> surfaceNames,
-                             ContactParameters parameters)
-    : segments_(std::move(segments)), surfaceNames_(std::move(surfaceNames)), parameters_(parameters) {}
+ContactModule::ContactModule(ContactSurfaces surfaces, std::vector<const interfaces::InterfaceSet*> sets,
+                             std::vector<std::string> surfaceNames, ContactFriction friction)
+    : surfaces_(std::move(surfaces)), sets_(std::move(sets)), surfaceNames_(std::move(surfaceNames)),
+      friction_(friction) {}
 
 std::string ContactModule::name() const {
   std::string names;
@@ -30,312 +37,276 @@ std::string ContactModule::name() const {
 
 void ContactModule::setup(const SetupContext& context) {
   mesh_ = &context.mesh;
+  const auto& nodes = surfaces_.nodes();
+  const size_t n = nodes.size();
   const auto& owned = *mesh_->ownedNodeMap();
-  std::map<long long, int> index;  // global id -> index into nodes_
-  size_t ownedHere = 0, total = 0;
-  for (const auto& s : segments_)
-    for (long long g : {s.a, s.b}) {
-      ++total;
-      ownedHere += owned.isNodeGlobalElement(g);
-    }
-  if (ownedHere != 0 && ownedHere != total) throw std::logic_error("contact surfaces are owned by several ranks");
-  mine_ = ownedHere != 0;
-  if (mine_) {
-    auto X = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->coordinates());
-    std::vector<double> adjacent;
-    std::vector<int> count;
-    for (const auto& s : segments_) {
-      std::array<int, 2> ends{};
-      for (int k = 0; k < 2; ++k) {
-        const long long g = k == 0 ? s.a : s.b;
-        auto [it, inserted] = index.try_emplace(g, static_cast<int>(nodes_.size()));
-        if (inserted) {
-          nodes_.push_back(owned.getLocalElement(g));
-          nodeSurface_.push_back(s.surface);
-          adjacent.push_back(0.0);
-          count.push_back(0);
-        }
-        ends[k] = it->second;
-      }
-      const double length = std::hypot(X(nodes_[ends[1]], 0) - X(nodes_[ends[0]], 0),
-                                       X(nodes_[ends[1]], 1) - X(nodes_[ends[0]], 1));
-      maxSegment_ = std::max(maxSegment_, length);
-      for (int e : ends) {
-        adjacent[e] += length;
-        ++count[e];
-      }
-      segmentNodes_.push_back(ends);
-      segmentSurface_.push_back(s.surface);
-    }
-    for (size_t q = 0; q < nodes_.size(); ++q) {
-      nodeLength_.push_back(0.5 * adjacent[q]);
-      nodeStiffness_.push_back(parameters_.penalty / (adjacent[q] / count[q]));
-    }
-  }
-  const size_t n = nodes_.size();
-  nodeView_ = hostFilled<Kokkos::View<int*, MemSpace>>("contact nodes", n, [&](size_t q) { return nodes_[q]; });
-  lengthView_ = hostFilled<Kokkos::View<double*, MemSpace>>("contact lengths", n, [&](size_t q) { return nodeLength_[q]; });
-  stiffnessView_ =
-      hostFilled<Kokkos::View<double*, MemSpace>>("contact stiffness", n, [&](size_t q) { return nodeStiffness_[q]; });
-  segmentView_ = Kokkos::View<int* [2], MemSpace>("contact segments", segmentNodes_.size());
-  {
-    auto h = Kokkos::create_mirror_view(segmentView_);
-    for (size_t s = 0; s < segmentNodes_.size(); ++s)
-      for (int k = 0; k < 2; ++k) h(s, k) = segmentNodes_[s][k];
-    Kokkos::deep_copy(segmentView_, h);
-  }
+  ownedLocal_.resize(n);
+  for (size_t q = 0; q < n; ++q)
+    ownedLocal_[q] = owned.isNodeGlobalElement(nodes[q].gid) ? owned.getLocalElement(nodes[q].gid) : -1;
+  reference_ = Kokkos::View<double* [2], MemSpace>("contact reference", n);
+  displacement_ = Kokkos::View<double* [2], MemSpace>("contact displacement", n);
   previous_ = Kokkos::View<double* [2], MemSpace>("contact previous displacement", n);
+  length_ = Kokkos::View<double*, MemSpace>("contact length", n);
+  stiffness_ = Kokkos::View<double*, MemSpace>("contact stiffness", n);
+  penalty_ = Kokkos::View<double*, MemSpace>("contact penalty", n);
   stick_ = Kokkos::View<double*, MemSpace>("contact stick", n);
   path_ = Kokkos::View<double*, MemSpace>("contact slip path", n);
-  frictionWork_ = Kokkos::View<double*, MemSpace>("contact friction work", n);
-  facing_ = Kokkos::View<int*, MemSpace>("contact facing", n);
-  pairSlave_ = Kokkos::View<int*, MemSpace>("contact pair slaves", 0);
-  pairSegment_ = Kokkos::View<int*, MemSpace>("contact pair segments", 0);
+  work_ = Kokkos::View<double*, MemSpace>("contact friction work", n);
+  for (size_t q = 0; q < n; ++q) {
+    reference_(q, 0) = nodes[q].reference[0];
+    reference_(q, 1) = nodes[q].reference[1];
+    length_(q) = nodes[q].length;
+    stiffness_(q) = nodes[q].stiffness;
+    penalty_(q) = nodes[q].penalty;
+  }
+  pairNodes_ = Kokkos::View<int* [3], MemSpace>("contact pairs", 0);
   pairForce_ = Kokkos::View<double* [2], MemSpace>("contact pair forces", 0);
   pairXi_ = Kokkos::View<double*, MemSpace>("contact pair xi", 0);
   pairEnergy_ = Kokkos::View<double*, MemSpace>("contact pair energy", 0);
-  Kokkos::deep_copy(facing_, -1);
+
+  activeFace_.assign(surfaces_.faces().size(), 0);
+  activeTriangle_.assign(surfaces_.triangles().size(), 0);
+  activeNode_.assign(n, 0);
+  isSlave_.assign(n, 0);
+  fresh_.assign(n, 0);
+  separated_.clear();
+  for (const auto* set : sets_) separated_.emplace_back(set->numGlobal(), 0);
+  for (size_t f = 0; f < surfaces_.faces().size(); ++f)
+    if (surfaces_.faces()[f].set < 0) activateFace(static_cast<int>(f));
+  rebuildActiveLists();
   registerState(context.registry);
 }
 
+void ContactModule::activateFace(int face) {
+  if (activeFace_[face]) return;
+  activeFace_[face] = 1;
+  ++numActiveFaces_;
+  const auto& f = surfaces_.faces()[face];
+  const auto& tri = surfaces_.triangles()[f.triangle];
+  activeTriangle_[f.triangle] = 1;
+  for (int c = 0; c < 3; ++c) {
+    const int q = tri.nodes[c];
+    if (!activeNode_[q]) fresh_[q] = 1;  // its previous displacement is set at the next gather
+    activeNode_[q] = 1;
+  }
+  isSlave_[tri.nodes[f.side]] = isSlave_[tri.nodes[(f.side + 1) % 3]] = 1;
+}
+
+bool ContactModule::activateSeparatedInterfaces() {
+  if (sets_.empty()) return false;
+  // The owners of element A report the interfaces that lost their cohesion since the last step; every rank
+  // activates the same faces.
+  std::vector<long long> fresh;
+  for (size_t s = 0; s < sets_.size(); ++s)
+    for (size_t g : sets_[s]->ownedCohesionless())
+      if (!separated_[s][g]) {
+        fresh.push_back(static_cast<long long>(s));
+        fresh.push_back(static_cast<long long>(g));
+      }
+  // One small collective per step; the list itself only on the steps where something broke.
+  const std::vector<int> counts = allGatherCounts(*mesh_->comm(), static_cast<int>(fresh.size()));
+  if (std::all_of(counts.begin(), counts.end(), [](int c) { return c == 0; })) return false;
+  const std::vector<long long> all = allGatherV(*mesh_->comm(), fresh, counts);
+  for (size_t k = 0; k + 1 < all.size(); k += 2) {
+    const int s = static_cast<int>(all[k]);
+    const long long g = all[k + 1];
+    separated_[s][g] = 1;
+    activateFace(surfaces_.interfaceFace(s, g, 0));
+    activateFace(surfaces_.interfaceFace(s, g, 1));
+  }
+  return true;
+}
+
+void ContactModule::rebuildActiveLists() {
+  activeTriangles_.clear();
+  activeNodes_.clear();
+  slaves_.clear();
+  ownedActive_.clear();
+  for (size_t t = 0; t < activeTriangle_.size(); ++t)
+    if (activeTriangle_[t]) activeTriangles_.push_back(static_cast<int>(t));
+  for (size_t q = 0; q < activeNode_.size(); ++q) {
+    if (!activeNode_[q]) continue;
+    activeNodes_.push_back(static_cast<int>(q));
+    if (isSlave_[q]) slaves_.push_back(static_cast<int>(q));
+    if (ownedLocal_[q] >= 0) ownedActive_.push_back(static_cast<int>(q));
+  }
+  const std::vector<long long> mine(ownedActive_.begin(), ownedActive_.end());
+  gatherCounts_ = allGatherCounts(*mesh_->comm(), static_cast<int>(mine.size()));
+  const std::vector<long long> order = allGatherV(*mesh_->comm(), mine, gatherCounts_);
+  gatherOrder_.assign(order.begin(), order.end());
+  for (int& c : gatherCounts_) c *= 2;  // displacements: x, y per node
+}
+
+void ContactModule::gatherDisplacements(const ConstNodalView& u) {
+  std::vector<double> mine;
+  mine.reserve(2 * ownedActive_.size());
+  for (int q : ownedActive_) {
+    mine.push_back(u(ownedLocal_[q], 0));
+    mine.push_back(u(ownedLocal_[q], 1));
+  }
+  const std::vector<double> all = allGatherV(*mesh_->comm(), mine, gatherCounts_);
+  for (size_t k = 0; k < gatherOrder_.size(); ++k) {
+    displacement_(gatherOrder_[k], 0) = all[2 * k];
+    displacement_(gatherOrder_[k], 1) = all[2 * k + 1];
+  }
+}
+
+void ContactModule::replicateRestoredState() {
+  // Each rank restored its owned nodes; the active ones are sent to all.
+  std::vector<double> mine;
+  for (int q : ownedActive_) {
+    const double values[kStateComponents] = {previous_(q, 0), previous_(q, 1), stick_(q), path_(q), work_(q),
+                                             restoredActive_[q]};
+    mine.insert(mine.end(), values, values + kStateComponents);
+  }
+  const std::vector<double> all = allGatherV(*mesh_->comm(), mine);
+  for (size_t k = 0; k < gatherOrder_.size(); ++k) {
+    const int q = gatherOrder_[k];
+    const double* v = &all[kStateComponents * k];
+    if (v[5] == 0.0) continue;  // activated after the checkpoint: it starts afresh
+    previous_(q, 0) = v[0];
+    previous_(q, 1) = v[1];
+    stick_(q) = v[2];
+    path_(q) = v[3];
+    work_(q) = v[4];
+    fresh_[q] = 0;
+  }
+}
+
 void ContactModule::registerState(StateRegistry& registry) {
-  // Per surface node, on that node: displacement at the last force evaluation, friction state, work.
+  // Per owned contact node, on that node: displacement at the last evaluation, friction state, work, active.
   const LO nOwned = mesh_->numOwnedNodes();
   FieldEntry entry;
   entry.name = "contact state";
   entry.location = Location::Node;
-  entry.components = {"previous x", "previous y", "stick", "slip path", "friction work", "facing"};
+  entry.components = {"previous x", "previous y", "stick", "slip path", "friction work", "active"};
   entry.checkpoint = true;
   entry.read = [this, nOwned](std::vector<double>& values) {
-    values.assign(6 * nOwned, 0.0);
-    auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), previous_);
-    auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stick_);
-    auto d = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), path_);
-    auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), frictionWork_);
-    auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), facing_);
-    for (size_t q = 0; q < nodes_.size(); ++q) {
-      double* row = &values[6 * nodes_[q]];
-      row[0] = p(q, 0);
-      row[1] = p(q, 1);
-      row[2] = s(q);
-      row[3] = d(q);
-      row[4] = w(q);
-      row[5] = f(q);
+    values.assign(kStateComponents * nOwned, 0.0);
+    for (size_t q = 0; q < ownedLocal_.size(); ++q) {
+      if (ownedLocal_[q] < 0 || !activeNode_[q]) continue;
+      double* row = &values[kStateComponents * ownedLocal_[q]];
+      row[0] = previous_(q, 0);
+      row[1] = previous_(q, 1);
+      row[2] = stick_(q);
+      row[3] = path_(q);
+      row[4] = work_(q);
+      row[5] = 1.0;
     }
   };
   entry.write = [this](const std::vector<double>& values) {
-    auto p = Kokkos::create_mirror_view(previous_);
-    auto s = Kokkos::create_mirror_view(stick_);
-    auto d = Kokkos::create_mirror_view(path_);
-    auto w = Kokkos::create_mirror_view(frictionWork_);
-    auto f = Kokkos::create_mirror_view(facing_);
-    for (size_t q = 0; q < nodes_.size(); ++q) {
-      const double* row = &values.at(6 * nodes_[q]);
-      p(q, 0) = row[0];
-      p(q, 1) = row[1];
-      s(q) = row[2];
-      d(q) = row[3];
-      w(q) = row[4];
-      f(q) = static_cast<int>(row[5]);
+    restoredActive_.assign(ownedLocal_.size(), 0.0);
+    for (size_t q = 0; q < ownedLocal_.size(); ++q) {
+      if (ownedLocal_[q] < 0) continue;
+      const double* row = &values.at(kStateComponents * ownedLocal_[q]);
+      previous_(q, 0) = row[0];
+      previous_(q, 1) = row[1];
+      stick_(q) = row[2];
+      path_(q) = row[3];
+      work_(q) = row[4];
+      restoredActive_[q] = row[5];
     }
-    Kokkos::deep_copy(previous_, p);
-    Kokkos::deep_copy(stick_, s);
-    Kokkos::deep_copy(path_, d);
-    Kokkos::deep_copy(frictionWork_, w);
-    Kokkos::deep_copy(facing_, f);
+    restored_ = true;
   };
   registry.add(entry);
 }
 
-void ContactModule::initialize(NodalView u, NodalView) {
-  const auto nodes = nodeView_;
-  const auto previous = previous_;
-  Kokkos::parallel_for(
-      "fracas::contact_start", Kokkos::RangePolicy<ExecSpace>(0, nodes.extent(0)), KOKKOS_LAMBDA(const int q) {
-        previous(q, 0) = u(nodes(q), 0);
-        previous(q, 1) = u(nodes(q), 1);
-      });
-}
+void ContactModule::addForces(const StepState& state, NodalView force) {
+  if (activateSeparatedInterfaces()) rebuildActiveLists();
+  if (activeNodes_.empty()) return;  // the same on every rank
+  gatherDisplacements(state.displacementOwned);
+  for (int q : activeNodes_)
+    if (fresh_[q]) {
+      previous_(q, 0) = displacement_(q, 0);
+      previous_(q, 1) = displacement_(q, 1);
+    }
+  if (restored_) {
+    replicateRestoredState();
+    restored_ = false;
+  }
+  std::fill(fresh_.begin(), fresh_.end(), 0);
 
-void ContactModule::search(const ConstNodalView& uDevice) {
-  // Binning on the host: the cell is the longest segment, each segment is listed in every cell its box (grown by
-  // the reach) touches, and each node looks only in its own cell.
-  auto X = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->coordinates());
-  auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), uDevice);
-  auto facing = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), facing_);
-  const size_t n = nodes_.size();
-  std::vector<std::array<double, 2>> x(n);
-  for (size_t q = 0; q < n; ++q)
-    for (int d = 0; d < 2; ++d) x[q][d] = X(nodes_[q], d) + u(nodes_[q], d);
-  const double cell = maxSegment_, reach = 0.5 * maxSegment_;
-  auto key = [&](double px, double py) {
-    return std::make_pair(static_cast<long long>(std::floor(px / cell)), static_cast<long long>(std::floor(py / cell)));
-  };
-  struct CellHash {
-    size_t operator()(const std::pair<long long, long long>& c) const {
-      return std::hash<long long>()(c.first * 73856093LL ^ c.second * 19349663LL);
-    }
-  };
-  std::unordered_map<std::pair<long long, long long>, std::vector<int>, CellHash> bins;
-  for (size_t s = 0; s < segmentNodes_.size(); ++s) {
-    const auto& a = x[segmentNodes_[s][0]];
-    const auto& b = x[segmentNodes_[s][1]];
-    const auto lo = key(std::min(a[0], b[0]) - reach, std::min(a[1], b[1]) - reach);
-    const auto hi = key(std::max(a[0], b[0]) + reach, std::max(a[1], b[1]) + reach);
-    for (long long i = lo.first; i <= hi.first; ++i)
-      for (long long j = lo.second; j <= hi.second; ++j) bins[{i, j}].push_back(static_cast<int>(s));
-  }
-  std::vector<int> slaves, segments;
-  for (size_t q = 0; q < n; ++q) {
-    int best = -1;
-    double bestDistance = INFINITY;
-    const auto found = bins.find(key(x[q][0], x[q][1]));
-    if (found != bins.end())
-      for (int s : found->second) {  // ascending: ties go to the lowest segment
-        if (segmentSurface_[s] == nodeSurface_[q]) continue;
-        const auto& a = x[segmentNodes_[s][0]];
-        const auto& b = x[segmentNodes_[s][1]];
-        const double tx = b[0] - a[0], ty = b[1] - a[1], l2 = tx * tx + ty * ty;
-        const double xi = ((x[q][0] - a[0]) * tx + (x[q][1] - a[1]) * ty) / l2;
-        if (xi < 0.0 || xi > 1.0) continue;
-        const double gap = ((x[q][0] - a[0]) * ty - (x[q][1] - a[1]) * tx) / std::sqrt(l2);  // along the outward normal
-        if (gap >= 0.0 || gap < -reach) continue;  // not touching, or behind the segment's own body too deep
-        if (-gap < bestDistance) {
-          bestDistance = -gap;
-          best = s;
-        }
-      }
-    if (best >= 0) {
-      slaves.push_back(static_cast<int>(q));
-      segments.push_back(best);
-    }
-    facing(q) = best;  // -1: out of contact, its friction spring is released below
-  }
-  Kokkos::deep_copy(facing_, facing);
-  activePairs_ = slaves.size();
-  // The pair arrays keep their capacity from step to step; they grow (doubling) only when more pairs touch.
-  if (activePairs_ > pairSlave_.extent(0)) {
-    const size_t capacity = std::max<size_t>(2 * activePairs_, 16);
-    Kokkos::realloc(pairSlave_, capacity);
-    Kokkos::realloc(pairSegment_, capacity);
+  std::vector<std::array<double, 2>> x(surfaces_.nodes().size());
+  for (int q : activeNodes_) x[q] = {reference_(q, 0) + displacement_(q, 0), reference_(q, 1) + displacement_(q, 1)};
+  const std::vector<ContactPair> pairs = TriangleSearch(surfaces_).find(x, slaves_, activeTriangles_, activeFace_);
+  numPairs_ = pairs.size();
+  if (numPairs_ > pairNodes_.extent(0)) {
+    const size_t capacity = std::max<size_t>(2 * numPairs_, 16);
+    Kokkos::realloc(pairNodes_, capacity);
     Kokkos::realloc(pairForce_, capacity);
     Kokkos::realloc(pairXi_, capacity);
     Kokkos::realloc(pairEnergy_, capacity);
   }
-  auto hostSlaves = Kokkos::create_mirror_view(pairSlave_);
-  auto hostSegments = Kokkos::create_mirror_view(pairSegment_);
-  for (size_t p = 0; p < activePairs_; ++p) {
-    hostSlaves(p) = slaves[p];
-    hostSegments(p) = segments[p];
+  std::vector<char> inContact(surfaces_.nodes().size(), 0);
+  for (size_t p = 0; p < numPairs_; ++p) {
+    const auto& face = surfaces_.faces()[pairs[p].face];
+    const auto& tri = surfaces_.triangles()[face.triangle];
+    pairNodes_(p, 0) = pairs[p].slave;
+    pairNodes_(p, 1) = tri.nodes[face.side];
+    pairNodes_(p, 2) = tri.nodes[(face.side + 1) % 3];
+    inContact[pairs[p].slave] = 1;
   }
-  Kokkos::deep_copy(pairSlave_, hostSlaves);
-  Kokkos::deep_copy(pairSegment_, hostSegments);
-}
-
-void ContactModule::addForces(const StepState& state, NodalView force) {
-  if (!mine_) return;
-  const auto u = state.displacementOwned;
-  search(u);
-  const auto X = mesh_->coordinates();
-  const auto nodes = nodeView_;
-  const auto segment = segmentView_;
-  const auto slaves = pairSlave_, segments = pairSegment_;
-  const auto length = lengthView_, stiffness = stiffnessView_;
-  const auto previous = previous_;
-  const auto stick = stick_, path = path_, work = frictionWork_;
-  const auto facing = facing_;
-  const auto pairForce = pairForce_;
-  const auto pairXi = pairXi_, pairEnergy = pairEnergy_;
-  const ContactParameters cp = parameters_;
-  const int pairs = static_cast<int>(activePairs_);
   // Out of contact: the friction spring lets go, and what it held counts as friction's.
-  const double weight = passWeight;
-  Kokkos::parallel_for(
-      "fracas::contact_release", Kokkos::RangePolicy<ExecSpace>(0, nodes.extent(0)), KOKKOS_LAMBDA(const int q) {
-        if (facing(q) >= 0) return;
-        work(q) += weight * length(q) * 0.5 * stiffness(q) * stick(q) * stick(q);
-        stick(q) = path(q) = 0.0;
-      });
-  Kokkos::parallel_for(
-      "fracas::contact_pairs", Kokkos::RangePolicy<ExecSpace>(0, pairs), KOKKOS_LAMBDA(const int p) {
-        const int q = slaves(p), ia = nodes(segment(segments(p), 0)), ib = nodes(segment(segments(p), 1));
-        const int a = segment(segments(p), 0), b = segment(segments(p), 1), iq = nodes(q);
-        double xa[2], xb[2], xq[2];
-        for (int d = 0; d < 2; ++d) {
-          xa[d] = X(ia, d) + u(ia, d);
-          xb[d] = X(ib, d) + u(ib, d);
-          xq[d] = X(iq, d) + u(iq, d);
-        }
-        const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], len = Kokkos::Experimental::sqrt(dx * dx + dy * dy);
-        const double t[2] = {dx / len, dy / len}, n[2] = {t[1], -t[0]};
-        const double xi = ((xq[0] - xa[0]) * t[0] + (xq[1] - xa[1]) * t[1]) / len;
-        const double gap = (xq[0] - xa[0]) * n[0] + (xq[1] - xa[1]) * n[1];
-        const double k = stiffness(q), h = cp.penalty / k, w = passWeight * length(q);
-        const double pressure = -gap * k;
-        // Tangential increment of the node relative to the segment point since the last evaluation.
-        double increment = 0.0;
-        for (int d = 0; d < 2; ++d) {
-          const double du = (u(iq, d) - previous(q, d)) -
-                            ((1.0 - xi) * (u(ia, d) - previous(a, d)) + xi * (u(ib, d) - previous(b, d)));
-          increment += du * t[d];
-        }
-        interfaces::FrictionParameters fp{cp.staticFriction, cp.dynamicFriction, cp.criticalSlip, cp.penalty};
-        interfaces::FrictionState fs{stick(q), path(q), 0.0};
-        const double pathBefore = path(q);
-        const double friction = interfaces::frictionTraction(fp, h, increment, pressure, fs);
-        work(q) += w * Kokkos::Experimental::fabs(friction) * (fs.path - pathBefore);
-        stick(q) = fs.stick;
-        path(q) = fs.path;
-        for (int d = 0; d < 2; ++d) pairForce(p, d) = w * (pressure * n[d] - friction * t[d]);
-        pairXi(p) = xi;
-        pairEnergy(p) = w * (0.5 * k * gap * gap + 0.5 * k * fs.stick * fs.stick);
-      });
-  // Scatter in a fixed order on one thread (several slaves share segment nodes).
-  Kokkos::parallel_for(
-      "fracas::contact_scatter", Kokkos::RangePolicy<ExecSpace>(0, 1), KOKKOS_LAMBDA(const int) {
-        for (int p = 0; p < pairs; ++p) {
-          const int q = slaves(p), a = segment(segments(p), 0), b = segment(segments(p), 1);
-          const double xi = pairXi(p);
-          for (int d = 0; d < 2; ++d) {
-            force(nodes(q), d) += pairForce(p, d);
-            force(nodes(a), d) -= (1.0 - xi) * pairForce(p, d);
-            force(nodes(b), d) -= xi * pairForce(p, d);
-          }
-        }
-      });
-  Kokkos::parallel_for(
-      "fracas::contact_remember", Kokkos::RangePolicy<ExecSpace>(0, nodes.extent(0)), KOKKOS_LAMBDA(const int q) {
-        previous(q, 0) = u(nodes(q), 0);
-        previous(q, 1) = u(nodes(q), 1);
-      });
+  for (int q : slaves_)
+    if (!inContact[q]) {
+      work_(q) += kPassWeight * length_(q) * 0.5 * stiffness_(q) * stick_(q) * stick_(q);
+      stick_(q) = path_(q) = 0.0;
+    }
+  const ContactPairKernel<MemSpace> kernel{reference_, displacement_, previous_, length_, stiffness_, penalty_,
+                                           stick_,     path_,         work_,     pairNodes_, pairForce_, pairXi_,
+                                           pairEnergy_, friction_,    kPassWeight};
+  computeContactPairs<ExecSpace>(kernel, static_cast<int>(numPairs_));
+  Kokkos::fence();
+  // Every rank has every pair's force; each adds those on its owned nodes, in pair order.
+  for (size_t p = 0; p < numPairs_; ++p) {
+    const double xi = pairXi_(p);
+    const double weights[3] = {1.0, -(1.0 - xi), -xi};
+    for (int c = 0; c < 3; ++c) {
+      const int local = ownedLocal_[pairNodes_(p, c)];
+      if (local < 0) continue;
+      for (int d = 0; d < 2; ++d) force(local, d) += weights[c] * pairForce_(p, d);
+    }
+  }
+  for (int q : activeNodes_) {
+    previous_(q, 0) = displacement_(q, 0);
+    previous_(q, 1) = displacement_(q, 1);
+  }
 }
 
 void ContactModule::addSpringStiffness(Kokkos::View<double*, MemSpace> rowSum) const {
-  if (!mine_) return;
-  // As a slave: a spring w k in its stiffer direction, |c| summing to 2. As a segment node: the slaves facing its
-  // segments, at most their length plus a segment beyond each end, with the largest k.
+  // As a slave: a spring w k in its stiffer direction, |c| summing to 2. As a face node: the slaves inside its
+  // faces' triangles, at most their length plus an edge beyond each end, with the largest k. Every node that
+  // may join the search counts from the start: the step does not change when interfaces break.
+  double kMax = 0.0;
+  for (const auto& node : surfaces_.nodes()) kMax = std::max(kMax, node.stiffness);
+  const double edge = surfaces_.largestEdge();
   auto rows = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), rowSum);
-  const double kMax = *std::max_element(nodeStiffness_.begin(), nodeStiffness_.end());
-  for (size_t q = 0; q < nodes_.size(); ++q)
-    rows(nodes_[q]) += 2.0 * passWeight * (nodeStiffness_[q] * nodeLength_[q] +
-                                           kMax * (2.0 * nodeLength_[q] + 2.0 * maxSegment_));
+  const auto& nodes = surfaces_.nodes();
+  for (size_t q = 0; q < nodes.size(); ++q) {
+    if (ownedLocal_[q] < 0 || nodes[q].length == 0.0) continue;
+    rows(ownedLocal_[q]) +=
+        2.0 * kPassWeight * (nodes[q].stiffness * nodes[q].length + kMax * (2.0 * nodes[q].length + 2.0 * edge));
+  }
   Kokkos::deep_copy(rowSum, rows);
 }
 
 std::string ContactModule::springBoundReason() const {
+  double pMax = 0.0;
+  for (const auto& node : surfaces_.nodes()) pMax = std::max(pMax, node.penalty);
   std::ostringstream why;
-  why << "contact (p = " << parameters_.penalty / 1e9 << " GPa)";
+  why << "contact (p = " << pMax / 1e9 << " GPa)";
   return why.str();
 }
 
 void ContactModule::addEnergy(const StepState&, EnergyLedger& ledger) const {
-  double springs = 0.0;
-  const auto energy = pairEnergy_;
-  Kokkos::parallel_reduce(
-      "fracas::contact_energy", Kokkos::RangePolicy<ExecSpace>(0, static_cast<int>(activePairs_)),
-      KOKKOS_LAMBDA(const int p, double& sum) { sum += energy(p); }, springs);
+  // The state is replicated: rank 0 reports it.
+  double springs = 0.0, work = 0.0;
+  if (mesh_->comm()->getRank() == 0) {
+    for (size_t p = 0; p < numPairs_; ++p) springs += pairEnergy_(p);
+    for (size_t q = 0; q < work_.extent(0); ++q) work += work_(q);
+  }
   ledger.add("contact springs", EnergyKind::Stored, springs);
-  ledger.add("contact friction", EnergyKind::Dissipated, mine_ ? sumOf(frictionWork_) : 0.0);
+  ledger.add("contact friction", EnergyKind::Dissipated, work);
 }
 
 }  // namespace fracas::contact

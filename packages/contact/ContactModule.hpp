@@ -1,83 +1,79 @@
 #pragma once
-// General contact between surfaces that the fixed interface pairs do not cover: bodies or fragments that meet
-// after moving further than an element, faults whose sides slide past several elements along bends. The
-// surfaces are named edge sets of the mesh (boundaries or lines); a node of one surface meets the closest
-// segment of another within reach, found each step by a uniform-grid (binning) search over all surface nodes.
-// The pair acts node-to-segment as the penalty fault does: normal penalty p / h on interpenetration, an elastic
-// friction spring of the same stiffness capped by f (-sigma_n) (CohesiveLaw's frictionTraction, with slip
-// weakening from f_s to f_d over D_c), the force applied to the node and, opposite, to the segment's two nodes by
-// their linear weights, so momentum is conserved to round-off; two passes (each surface's nodes against the
-// others' segments) with half weight each, so no surface is master.
-// The app adds this module only for a Scene->Contact sublist: scenes whose pieces stay next to their fixed
-// interface partners (every planar and slightly bent rupture scene) pay nothing for a search. All surface nodes
-// live on one rank (the factory ties them), and the forces are summed in a fixed order: deterministic at any
-// rank count.
+// General contact between pieces that the fixed interface pairs do not cover: bodies or fragments that meet
+// after moving further than an element, broken damage-zone interfaces and faults inside the zone whose sides
+// slide past their partners. The surfaces are boundary edge sets (searched from the start) and the faces of
+// interface sets (searched once the interface holds no cohesion); a slave node inside another body's triangle
+// meets its nearest active face (TriangleSearch, each step) and the pair acts as ContactKernel.hpp says. Two
+// passes with half weight each (every face's nodes are slaves), so no surface is master. An interface end
+// hands over to the search beyond its twin radius (ContactSurfaces.hpp), so pair and search never act at once.
+// Parallel: the active surfaces are few and change rarely, so they are replicated: each step every rank gathers
+// the active nodes' displacements, runs the same search and the same pair kernel, and adds the forces on its
+// owned nodes in pair order. Bitwise the same at any rank count; the cost grows with the active surface only.
+// The app adds this module only for a Scene->Contact sublist: scenes whose pieces stay next to their interface
+// partners (every planar and slightly bent rupture scene) pay nothing for a search.
+#include "contact/ContactKernel.hpp"
+#include "contact/ContactSurfaces.hpp"
 #include "fracas/Module.hpp"
-#include "interfaces/CohesiveLaw.hpp"
 
-#include <array>
 #include <string>
 #include <vector>
 
+namespace fracas::interfaces {
+class InterfaceSet;
+}
+
 namespace fracas::contact {
-
-// A surface segment, oriented so that its body lies on its left (outward normal: right-hand normal of a -> b).
-struct SurfaceSegment {
-  long long a, b;  // global node ids
-  int surface;
-};
-
-struct ContactParameters {
-  double penalty;  // p [Pa]; the spring of a node per unit length is p / h, h its segments' mean length
-  double staticFriction, dynamicFriction, criticalSlip;
-};
 
 class ContactModule : public Module {
  public:
-  ContactModule(std::vector<SurfaceSegment> segments, std::vector<std::string> surfaceNames,
-                ContactParameters parameters);
+  // `sets`: the interface sets whose faces `surfaces` holds (set s of a face is sets[s]).
+  ContactModule(ContactSurfaces surfaces, std::vector<const interfaces::InterfaceSet*> sets,
+                std::vector<std::string> surfaceNames, ContactFriction friction);
   std::string name() const override;
 
   void setup(const SetupContext& context) override;
-  void initialize(NodalView displacementOwned, NodalView velocityOwned) override;
   void addForces(const StepState& state, NodalView force) override;
   void addSpringStiffness(Kokkos::View<double*, MemSpace> rowSum) const override;
   std::string springBoundReason() const override;
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
 
-  // How many node-segment pairs the last search found in contact (this rank's), for tests and benchmarks.
-  size_t activePairs() const { return activePairs_; }
+  // The pairs of the last search, and the faces in the search (the same on every rank), for tests and benchmarks.
+  size_t activePairs() const { return numPairs_; }
+  size_t activeFaces() const { return numActiveFaces_; }
 
  private:
-  void search(const ConstNodalView& u);
+  void activateFace(int face);
+  bool activateSeparatedInterfaces();  // collective; true if faces joined
+  void rebuildActiveLists();           // collective (the gather order)
+  void gatherDisplacements(const ConstNodalView& u);  // collective
+  void replicateRestoredState();       // collective
   void registerState(StateRegistry& registry);
 
-  std::vector<SurfaceSegment> segments_;
+  ContactSurfaces surfaces_;
+  std::vector<const interfaces::InterfaceSet*> sets_;
   std::vector<std::string> surfaceNames_;
-  ContactParameters parameters_;
+  ContactFriction friction_;
   const Discretization* mesh_ = nullptr;
-  bool mine_ = false;  // this rank owns the surfaces
 
-  // Surface nodes (owned local ids), their surface, length share and spring stiffness per unit length.
-  std::vector<int> nodes_, nodeSurface_;
-  std::vector<double> nodeLength_, nodeStiffness_;
-  std::vector<std::array<int, 2>> segmentNodes_;  // indices into nodes_
-  std::vector<int> segmentSurface_;
-  double maxSegment_ = 0.0;
+  std::vector<int> ownedLocal_;                 // per contact node: owned local id, -1 if another rank owns it
+  std::vector<std::vector<char>> separated_;    // per set and global interface: its faces are in the search
+  std::vector<char> activeFace_, activeTriangle_, activeNode_, isSlave_, fresh_;
+  std::vector<int> activeTriangles_, activeNodes_, slaves_;  // ascending
+  std::vector<int> ownedActive_;  // this rank's active nodes, ascending
+  std::vector<int> gatherOrder_;  // the node of each gathered displacement (rank-major)
+  std::vector<int> gatherCounts_;  // values each rank sends in the displacement gather
+  size_t numActiveFaces_ = 0;
+  bool restored_ = false;         // state from a checkpoint, to replicate at the first step
+  std::vector<double> restoredActive_;
 
-  // The pairs of the current step (the first activePairs_ entries): slave node q (index into nodes_), its
-  // segment, the force on the slave, its position on the segment, the springs' energy.
-  Kokkos::View<int*, MemSpace> pairSlave_, pairSegment_;
-  Kokkos::View<int* [2], MemSpace> segmentView_;
-  Kokkos::View<int*, MemSpace> nodeView_;
-  Kokkos::View<double*, MemSpace> lengthView_, stiffnessView_;
-  Kokkos::View<double* [2], MemSpace> previous_;  // displacement of each surface node at the last force evaluation
-  // Per slave node: friction state (stick, path), the segment it faced (-1: none), work of friction.
-  Kokkos::View<double*, MemSpace> stick_, path_, frictionWork_;
-  Kokkos::View<int*, MemSpace> facing_;
+  // Replicated per contact node (see ContactPairKernel).
+  Kokkos::View<double* [2], MemSpace> reference_, displacement_, previous_;
+  Kokkos::View<double*, MemSpace> length_, stiffness_, penalty_, stick_, path_, work_;
+  // The pairs of the current step (the first numPairs_ rows); capacity kept across steps.
+  Kokkos::View<int* [3], MemSpace> pairNodes_;
   Kokkos::View<double* [2], MemSpace> pairForce_;
   Kokkos::View<double*, MemSpace> pairXi_, pairEnergy_;
-  size_t activePairs_ = 0;
+  size_t numPairs_ = 0;
 };
 
 }  // namespace fracas::contact

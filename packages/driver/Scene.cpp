@@ -50,7 +50,7 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
   mesh_ = std::make_unique<Discretization>(meshData, partition(meshData, *comm), comm);
 
   std::vector<std::unique_ptr<Module>> physics;
-  const FactoryContext context{meshData, material_, initialStress_};
+  const FactoryContext context{meshData, material_, initialStress_, &physics};
   for (const auto& factory : modules.factories()) {
     if (!factory->alwaysPresent() && !scene.isSublist(factory->key())) continue;
     for (auto& m : factory->create(scene.sublist(factory->key()), context)) {

@@ -26,6 +26,8 @@ class InterfaceFault : public FaultModule {
   std::string springBoundReason() const override;
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
   void rootRecord(const StepState& state, std::vector<double>& values, std::vector<double>& rupture) const override;
+  // The contact search takes over its ends after large sliding (interfaces::InterfaceSet::enableHandover).
+  interfaces::InterfaceSet& interfaces() { return interfaces_; }
 
  private:
   interfaces::InterfaceSet interfaces_;

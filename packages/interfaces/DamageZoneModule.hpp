@@ -26,6 +26,7 @@ class DamageZoneModule : public Module {
   void writeOutput(const StepState& state, long step, bool last) override;
   std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
   const InterfaceSet& interfaces() const { return interfaces_; }
+  InterfaceSet& interfaces() { return interfaces_; }
 
  private:
   InterfaceSet interfaces_;

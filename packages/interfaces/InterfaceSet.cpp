@@ -17,7 +17,7 @@ KOKKOS_INLINE_FUNCTION double shapeIntegral(double x) { return x <= 1.0 ? x * x 
 // Stored energy of one end (half an edge of length h) on the current, damaged elastic curves [J/m]: normal
 // (contact or cohesive opening), cohesive shear, friction spring.
 struct EndEnergy {
-  double normal, shear, friction;
+  double normal = 0.0, shear = 0.0, friction = 0.0;
 };
 
 KOKKOS_INLINE_FUNCTION EndEnergy endEnergy(const InterfaceLaw& law, double h, double frictionPenalty, double opening,
@@ -70,6 +70,17 @@ struct Geometry {
     const double dx = u(b, 0) - u(a, 0), dy = u(b, 1) - u(a, 1);
     opening = dx * n[0] + dy * n[1] + offsetN(i);
     slip = dx * t[0] + dy * t[1] + offsetT(i);
+  }
+  // Distance between the two nodes of end k (they start at one point).
+  KOKKOS_INLINE_FUNCTION double distance(int i, int k) const {
+    const int a = nodes(i, k), b = nodes(i, 2 + k);
+    const double dx = u(b, 0) - u(a, 0), dy = u(b, 1) - u(a, 1);
+    return Kokkos::Experimental::sqrt(dx * dx + dy * dy);
+  }
+  // An end without cohesion whose nodes moved apart beyond its hand-over radius (> 0 only when the contact search
+  // covers the set) is no longer a pair: the search carries its contact.
+  KOKKOS_INLINE_FUNCTION bool handedOver(int i, int k, bool cohesionless, double radius) const {
+    return cohesionless && radius > 0.0 && distance(i, k) > radius;
   }
 };
 
@@ -223,6 +234,13 @@ void InterfaceSet::setup(const SetupContext& context) {
     for (size_t k = 0; k < laws_.size(); ++k) h(k) = laws_[k];
     Kokkos::deep_copy(lawTable_, h);
   }
+  handover_ = Kokkos::View<double* [2], MemSpace>("interface hand-over radius", n);
+  if (!handoverRadius_.empty()) {
+    auto h = Kokkos::create_mirror_view(handover_);
+    for (size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 2; ++k) h(i, k) = handoverRadius_[localToGlobal_[i]][k];
+    Kokkos::deep_copy(handover_, h);
+  }
   staticFriction_ = Kokkos::View<double* [2], MemSpace>("interface f_s", n);
   {
     auto h = Kokkos::create_mirror_view(staticFriction_);
@@ -281,6 +299,7 @@ void InterfaceSet::addForces(const StepState& state, NodalView force) {
     const auto s = endState_;
     const auto times = interfaceState_;
     const auto slot = slotForce_;
+    const auto handover = handover_;
     // The forces are asked for at the end of the step (u_{n+1}) before the integrator advances its clock.
     const double time = state.time + state.dt, dt = state.dt, threshold = ruptureThreshold_;
     Kokkos::parallel_for(
@@ -295,13 +314,14 @@ void InterfaceSet::addForces(const StepState& state, NodalView force) {
             double opening, slip;
             geo.relative(i, k, nrm, tan, opening, slip);
             CohesiveState cs{s(q, kDamage), s(q, kDamageType)};
+            const bool released = geo.handedOver(i, k, !L.cohesive || cs.damage >= 1.0, handover(i, k));
             CohesiveTraction c{0.0, 0.0};
-            if (L.cohesive) c = cohesiveTraction(L.cohesion, h, opening, slip, cs);
-            const double p = contactPressure(L.cohesion.penalty, h, opening);
+            if (L.cohesive && !released) c = cohesiveTraction(L.cohesion, h, opening, slip, cs);
+            const double p = released ? 0.0 : contactPressure(L.cohesion.penalty, h, opening);
             const FrictionParameters fp{fs(i, k), L.dynamicFriction, L.criticalSlip, pf(i)};
             const double previousSlip = s(q, kLastSlip);
-            FrictionState fst{s(q, kStick), s(q, kPath), previousSlip};
-            const double friction = frictionTraction(fp, h, slip, p, fst);
+            FrictionState fst{released ? 0.0 : s(q, kStick), s(q, kPath), previousSlip};
+            const double friction = released ? 0.0 : frictionTraction(fp, h, slip, p, fst);
             const double sigma = c.normal - p;
             const double dSlip = slip - previousSlip, dOpening = opening - s(q, kLastOpening);
             s(q, kWorkNormal) += w * 0.5 * (s(q, kLastNormal) + sigma) * dOpening;
@@ -335,6 +355,22 @@ void InterfaceSet::addForces(const StepState& state, NodalView force) {
   gatherSlots(gather_, slotForce_, force);
 }
 
+void InterfaceSet::enableHandover(std::vector<std::array<double, 2>> radius) {
+  if (radius.size() != inputs_.size()) throw std::logic_error("enableHandover: one radius pair per interface");
+  handoverRadius_ = std::move(radius);
+}
+
+std::vector<size_t> InterfaceSet::ownedCohesionless() const {
+  std::vector<size_t> out;
+  auto times = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), interfaceState_);
+  for (size_t i = 0; i < numLocal(); ++i) {
+    if (ownedIndexA_[i] < 0) continue;
+    const size_t g = localToGlobal_[i];
+    if (!laws_[inputs_[g].law].cohesive || times(i, kBreakTime) >= 0.0) out.push_back(g);
+  }
+  return out;
+}
+
 void InterfaceSet::addSpringStiffness(Kokkos::View<double*, MemSpace> rowSum) const {
   // Each end couples an A node and a B node by a spring of stiffness (h / 2) k / h = k / 2 in its stiffest
   // direction (k = p^c + p^f in shear with cohesion; the larger of p^c and p^f without): row sum 2 x k / 2.
@@ -363,6 +399,7 @@ InterfaceEnergy InterfaceSet::energy(const StepState& state) const {
   const auto s = endState_;
   const auto e0 = initialEnergy_;
   const auto owned = ownedA_;
+  const auto handover = handover_;
   double stored = 0.0, tensile = 0.0, shear = 0.0, friction = 0.0;
   Kokkos::parallel_reduce(
       "fracas::interface_energy", Kokkos::RangePolicy<ExecSpace>(0, n),
@@ -375,7 +412,9 @@ InterfaceEnergy InterfaceSet::energy(const StepState& state) const {
           const int q = 2 * i + k;
           double opening, slip;
           geo.relative(i, k, nrm, tan, opening, slip);
-          const EndEnergy e = endEnergy(L, length(i), pf(i), opening, slip, s(q, kDamage), s(q, kStick));
+          const bool released = geo.handedOver(i, k, !L.cohesive || s(q, kDamage) >= 1.0, handover(i, k));
+          const EndEnergy e =
+              released ? EndEnergy{} : endEnergy(L, length(i), pf(i), opening, slip, s(q, kDamage), s(q, kStick));
           const double dn = e.normal - e0(i, 0), ds = e.shear - e0(i, 1), df = e.friction - e0(i, 2);
           st += dn + ds + df;
           te += s(q, kWorkNormal) - dn;

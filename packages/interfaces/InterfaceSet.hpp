@@ -16,6 +16,9 @@
 // its slots in that order: no atomics, bitwise the same on every rank count and backend. The owner of element A
 // evaluates it too and owns its state (energies, traces, checkpoints as an element field on side j of A, restored
 // into the other ranks' copies).
+// Hand-over: the pairs are fixed, so they hold only while the two sides stay near each other. With a contact
+// search over the set (Scene->Contact, Broken interfaces) an end without cohesion (broken, or a fault's) stops
+// acting once its two nodes are further apart than its hand-over radius, and the search carries its contact.
 // Energy: the work of each end's tractions is integrated by the trapezoidal rule (exact for linear springs);
 // stored energy is the integral of the current (damaged) elastic curves; dissipation is their difference, split
 // into the normal (tensile) and shear cohesion and friction.
@@ -86,6 +89,13 @@ class InterfaceSet {
     return std::hypot(endPoints_[g][1][0] - endPoints_[g][0][0], endPoints_[g][1][1] - endPoints_[g][0][1]);
   }
   size_t numLocal() const { return localToGlobal_.size(); }
+
+  // Hands ends over to a contact search (before setup): an end without cohesion (broken, or a fault's) stops
+  // acting once its two nodes are more than radius[g][k] apart; they meet other elements' faces by then.
+  void enableHandover(std::vector<std::array<double, 2>> radius);
+  // Global ids of the interfaces whose element A this rank owns and that hold no cohesion: friction-only ones and
+  // broken ones (both ends at D = 1). Ascending.
+  std::vector<size_t> ownedCohesionless() const;
   double largestStiffness() const { return largestStiffness_; }  // [Pa], p^c or p^c + p^f
   double smallestLength() const { return smallestLength_; }       // [m], over the whole set
 
@@ -117,6 +127,7 @@ class InterfaceSet {
   std::vector<InterfaceInput> inputs_;
   std::vector<int> edgeInA_;  // per global interface: the side j of element A (nodes j, j + 1)
   std::vector<std::array<std::array<double, 2>, 2>> endPoints_;
+  std::vector<std::array<double, 2>> handoverRadius_;  // per global interface and end; empty: never
   double ruptureThreshold_;
   const Discretization* mesh_ = nullptr;
   double largestStiffness_ = 0.0, smallestLength_ = 0.0;
@@ -128,7 +139,7 @@ class InterfaceSet {
   Kokkos::View<int*, MemSpace> law_, ownedA_;  // law index; 1 if this rank owns element A (energy counts it)
   Kokkos::View<InterfaceLaw*, MemSpace> lawTable_;
   Kokkos::View<double*, MemSpace> length_, offsetN_, offsetT_, frictionPenalty_;
-  Kokkos::View<double* [2], MemSpace> staticFriction_;
+  Kokkos::View<double* [2], MemSpace> staticFriction_, handover_;
   Kokkos::View<double**, MemSpace> endState_;      // (2 i + k, EndField)
   Kokkos::View<double**, MemSpace> interfaceState_;  // (i, InterfaceField)
   Kokkos::View<double* [3], MemSpace> initialEnergy_;  // stored energy of each end at rest (normal, cohesive

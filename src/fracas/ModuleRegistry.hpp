@@ -18,6 +18,9 @@ struct FactoryContext {
   const MeshData& mesh;  // the whole mesh (named boundaries and lines)
   const Material& material;
   const InitialStress& initialStress;
+  // The modules the factories before this one created (registration order): a module that works with another
+  // (the contact search with the damage zone's interfaces) finds it here.
+  const std::vector<std::unique_ptr<Module>>* created = nullptr;
 };
 
 class ModuleFactory {

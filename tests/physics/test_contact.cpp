@@ -123,21 +123,22 @@ Collision collide(double friction, double approach, double tangential) {
     const auto now = moments();
     result.momentumError =
         std::max(result.momentumError, std::hypot(now[0] + now[2] - start[0] - start[2], now[1] + now[3] - start[1] - start[3]) / scale);
-    // Interpenetration: A's right nodes past B's left nodes at the same height (same structured rows).
+    // Interpenetration: A's right nodes past B's left nodes at the same height (same structured rows), gathered
+    // over ranks (the two surfaces may live on different ones).
     std::vector<double> u;
     displacement.read(u);
     auto X = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), disc.coordinates());
-    std::map<long, double> rightOfA, leftOfB;  // row -> current x
+    const int rows = static_cast<int>(std::lround(kSize / kCell)) + 1;
+    std::vector<double> rightOfA(rows, -INFINITY), leftOfB(rows, INFINITY), maxA(rows), minB(rows);
     for (LO i = 0; i < nOwned; ++i) {
       const long row = std::lround(X(i, 1) / kCell);
       if (std::abs(X(i, 0) - kSize) < 1e-9) rightOfA[row] = X(i, 0) + u[2 * i];
       if (std::abs(X(i, 0) - kSize - kGap) < 1e-9) leftOfB[row] = X(i, 0) + u[2 * i];
     }
-    double penetration = 0.0;
-    for (const auto& [row, x] : rightOfA)
-      if (leftOfB.count(row)) penetration = std::max(penetration, x - leftOfB[row]);
-    double global = penetration;
-    Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, 1, &penetration, &global);
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, rows, rightOfA.data(), maxA.data());
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_MIN, rows, leftOfB.data(), minB.data());
+    double global = 0.0;
+    for (int row = 0; row < rows; ++row) global = std::max(global, maxA[row] - minB[row]);
     result.maxPenetration = std::max(result.maxPenetration, global);
   }
   const auto finish = moments();

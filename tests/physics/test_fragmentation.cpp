@@ -3,8 +3,11 @@
 // releases breaks more, and the fragments keep colliding and sliding for 10^5 steps at the automatic time step.
 // Nothing does work on the box, so: no NaN, the kinetic energy never exceeds what was put in (the pulse's
 // energy plus the elastic energy of the prestress, the most that breaking can release), and the energy balance
-// (stored + dissipated) holds within 2 % of the largest entry all along.
+// (stored + dissipated) holds within 2 % of the largest entry all along. The same with the contact search over
+// the broken interfaces (Scene->Contact, Broken interfaces): every broken interface's two faces, and only those,
+// join the search, and the run stays as stable.
 #include "SceneText.hpp"
+#include "contact/ContactModule.hpp"
 #include "driver/EnergyLog.hpp"
 #include "interfaces/DamageZoneModule.hpp"
 
@@ -17,7 +20,9 @@ using test::list;
 using test::param;
 using test::text;
 
-TEST(Fragmentation, LowCohesionBlockFragmentsStablyFor100000Steps) {
+namespace {
+
+void fragment(bool search) {
   const double sxx = -5e6, syy = -25e6, size = 200.0;
   auto held = [](const char* side) { return test::list(side, test::text("Type", "fixed")); };
   auto scene = test::sceneFromText(
@@ -31,8 +36,10 @@ TEST(Fragmentation, LowCohesionBlockFragmentsStablyFor100000Steps) {
           list("Initial Pulse", param("Center x", 0.5 * size) + param("Center y", 0.5 * size) + param("Width", 30.0) +
                                     param("Amplitude x", 0.02) + param("Amplitude y", 0.02)) +
           list("Boundaries", held("left") + held("right") + held("top") + held("bottom")) +
+          (search ? list("Contact", "<Parameter name=\"Broken interfaces\" type=\"bool\" value=\"true\"/>\n")
+                  : std::string()) +
           list("Time", param("End time", 1e9)),
-      "fragmentation");
+      search ? "fragmentation-contact" : "fragmentation");
   auto& integrator = scene->integrator();
   integrator.initialize();
   const EnergyLedger start = integrator.energy();
@@ -48,10 +55,17 @@ TEST(Fragmentation, LowCohesionBlockFragmentsStablyFor100000Steps) {
       if (auto* z = dynamic_cast<const interfaces::DamageZoneModule*>(m.get())) return *z;
     throw std::logic_error("no damage zone");
   }();
+  const contact::ContactModule* contact = nullptr;
+  for (const auto& m : integrator.modules())
+    if (auto* c = dynamic_cast<const contact::ContactModule*>(m.get())) contact = c;
+  size_t mostPairs = 0;
 
   double worstBalance = 0.0, peakKinetic = 0.0;
   for (int block = 1; block <= 100; ++block) {
-    for (int k = 0; k < 1000; ++k) integrator.step();
+    for (int k = 0; k < 1000; ++k) {
+      integrator.step();
+      if (contact) mostPairs = std::max(mostPairs, contact->activePairs());
+    }
     ASSERT_TRUE(std::isfinite(integrator.maxSpeed())) << "NaN or overflow after " << block << "000 steps";
     const EnergyLedger e = integrator.energy();
     peakKinetic = std::max(peakKinetic, e.value("kinetic"));
@@ -69,5 +83,17 @@ TEST(Fragmentation, LowCohesionBlockFragmentsStablyFor100000Steps) {
     for (const auto& name : e.names()) std::cout << "  " << name << " " << e.value(name) << " J/m\n";
     EXPECT_GT(broken, zone.interfaces().numGlobal() / 10) << "the block should fragment";
   }
+  if (contact) {
+    if (scene->mesh().rank() == 0)
+      std::cout << "contact search: " << contact->activeFaces() << " faces, at most " << mostPairs << " pairs\n";
+    // A face joins the search in the step its interface broke (the search runs after the zone).
+    EXPECT_EQ(contact->activeFaces(), 2 * broken);
+  }
   EXPECT_LT(worstBalance, 0.02);
 }
+
+}  // namespace
+
+TEST(Fragmentation, LowCohesionBlockFragmentsStablyFor100000Steps) { fragment(false); }
+
+TEST(Fragmentation, WithTheContactSearchOverBrokenInterfaces) { fragment(true); }

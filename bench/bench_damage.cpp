@@ -1,7 +1,8 @@
 // What the damage zone costs: the interface kernel alone (law at both ends of every edge, deterministic gather)
 // against the element kernel on the same mesh, and a whole step of the same block with the zone everywhere,
 // with a zone that is only a band, and without a zone; and the price of a contact search enabled on a scene where
-// nothing touches (NoZoneWithContactSearch against NoZone). Items are element + interface updates per step.
+// nothing touches (NoZoneWithContactSearch against NoZone: the four sides; BandZoneWithBrokenInterfaceSearch
+// against BandZone: the zone's interfaces, none of which breaks). Items are element + interface updates per step.
 // Rerun: build/bench/bench_damage [--benchmark_filter=...]; quote ratios between rows of one run.
 #include "driver/BuiltinModules.hpp"
 #include "driver/Scene.hpp"
@@ -21,7 +22,8 @@ namespace {
 
 // A square block of cells x cells km, 1 km structured cells, prestressed, with a line along its middle and a
 // zone: "" (none), "band" (1.5 km either side of the line) or "everywhere".
-std::unique_ptr<driver::Scene> block(int cells, const std::string& zone, bool contact = false) {
+// `contact`: "" (no search), "sides" (the four sides against each other) or "broken" (the zone's broken interfaces).
+std::unique_ptr<driver::Scene> block(int cells, const std::string& zone, const std::string& contact = "") {
   const auto dir = std::filesystem::temp_directory_path() / ("fracas-bench-damage-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "scene.xml").string();
@@ -42,9 +44,12 @@ std::unique_ptr<driver::Scene> block(int cells, const std::string& zone, bool co
   if (!zone.empty())
     xml << "<ParameterList name=\"Damage Zone\"><Parameter name=\"Shape\" type=\"string\" value=\"" << zone
         << "\"/><Parameter name=\"Half width\" type=\"double\" value=\"1500\"/></ParameterList>";
-  if (contact)  // every side against every other: the search runs each step, though nothing ever touches
+  if (contact == "sides")  // every side against every other: the search runs each step, though nothing touches
     xml << "<ParameterList name=\"Contact\"><Parameter name=\"Surfaces\" type=\"string\" "
            "value=\"left, right, bottom, top\"/></ParameterList>";
+  if (contact == "broken")  // checked each step; nothing breaks, so nothing is searched
+    xml << "<ParameterList name=\"Contact\"><Parameter name=\"Broken interfaces\" type=\"bool\" "
+           "value=\"true\"/></ParameterList>";
   xml << "</ParameterList>";
   std::ofstream(path) << xml.str();
   static const auto modules = driver::builtinModules();
@@ -59,7 +64,7 @@ size_t interfaceCount(driver::Scene& scene) {
   return 0;
 }
 
-void WholeStep(benchmark::State& state, const std::string& zone, bool contact = false) {
+void WholeStep(benchmark::State& state, const std::string& zone, const std::string& contact = "") {
   auto scene = block(static_cast<int>(state.range(0)), zone, contact);
   auto& integrator = scene->integrator();
   integrator.initialize();
@@ -73,8 +78,9 @@ void WholeStep(benchmark::State& state, const std::string& zone, bool contact = 
 }
 
 void NoZone(benchmark::State& state) { WholeStep(state, ""); }
-void NoZoneWithContactSearch(benchmark::State& state) { WholeStep(state, "", true); }
+void NoZoneWithContactSearch(benchmark::State& state) { WholeStep(state, "", "sides"); }
 void BandZone(benchmark::State& state) { WholeStep(state, "band"); }
+void BandZoneWithBrokenInterfaceSearch(benchmark::State& state) { WholeStep(state, "band", "broken"); }
 void ZoneEverywhere(benchmark::State& state) { WholeStep(state, "everywhere"); }
 
 // The modules' forces alone (no integrator update, no import), zone everywhere: elements, then interfaces.
@@ -110,6 +116,7 @@ BENCHMARK(InterfaceForces)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
 BENCHMARK(NoZone)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
 BENCHMARK(NoZoneWithContactSearch)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BandZone)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BandZoneWithBrokenInterfaceSearch)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ZoneEverywhere)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char** argv) {

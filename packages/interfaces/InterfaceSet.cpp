@@ -44,45 +44,6 @@ std::string at(double x, double y) {
   return out.str();
 }
 
-// The interfaces' view of the deformed mesh.
-struct Geometry {
-  Kokkos::View<const double* [2], MemSpace> X;
-  ConstNodalView u;  // overlap displacement
-  Kokkos::View<int* [4], MemSpace> nodes;
-  Kokkos::View<double*, MemSpace> offsetN, offsetT;
-
-  // Unit normal (outward of A) and tangent of the current mid-line of the two sides.
-  KOKKOS_INLINE_FUNCTION void frame(int i, double n[2], double t[2]) const {
-    double d[2];
-    for (int c = 0; c < 2; ++c)
-      d[c] = X(nodes(i, 1), c) - X(nodes(i, 0), c) +
-             0.5 * (u(nodes(i, 1), c) + u(nodes(i, 3), c) - u(nodes(i, 0), c) - u(nodes(i, 2), c));
-    const double len = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1]);
-    t[0] = d[0] / len;
-    t[1] = d[1] / len;
-    n[0] = t[1];
-    n[1] = -t[0];
-  }
-  // Opening and slip of end k, offsets included.
-  KOKKOS_INLINE_FUNCTION void relative(int i, int k, const double n[2], const double t[2], double& opening,
-                                       double& slip) const {
-    const int a = nodes(i, k), b = nodes(i, 2 + k);
-    const double dx = u(b, 0) - u(a, 0), dy = u(b, 1) - u(a, 1);
-    opening = dx * n[0] + dy * n[1] + offsetN(i);
-    slip = dx * t[0] + dy * t[1] + offsetT(i);
-  }
-  // Distance between the two nodes of end k (they start at one point).
-  KOKKOS_INLINE_FUNCTION double distance(int i, int k) const {
-    const int a = nodes(i, k), b = nodes(i, 2 + k);
-    const double dx = u(b, 0) - u(a, 0), dy = u(b, 1) - u(a, 1);
-    return Kokkos::Experimental::sqrt(dx * dx + dy * dy);
-  }
-  // An end without cohesion whose nodes moved apart beyond its hand-over radius (> 0 only when the contact search
-  // covers the set) is no longer a pair: the search carries its contact.
-  KOKKOS_INLINE_FUNCTION bool handedOver(int i, int k, bool cohesionless, double radius) const {
-    return cohesionless && radius > 0.0 && distance(i, k) > radius;
-  }
-};
 
 }  // namespace
 
@@ -291,66 +252,14 @@ void InterfaceSet::setup(const SetupContext& context) {
 void InterfaceSet::addForces(const StepState& state, NodalView force) {
   const size_t n = numLocal();
   if (n > 0) {
-    const Geometry geo{mesh_->coordinates(), state.displacementOverlap, nodes_, offsetN_, offsetT_};
-    const auto law = law_;
-    const auto table = lawTable_;
-    const auto length = length_, pf = frictionPenalty_;
-    const auto fs = staticFriction_;
-    const auto s = endState_;
-    const auto times = interfaceState_;
-    const auto slot = slotForce_;
-    const auto handover = handover_;
+    const Geometry<MemSpace, ConstNodalView> geo{mesh_->coordinates(), state.displacementOverlap, nodes_, offsetN_,
+                                                 offsetT_};
     // The forces are asked for at the end of the step (u_{n+1}) before the integrator advances its clock.
     const double time = state.time + state.dt, dt = state.dt, threshold = ruptureThreshold_;
-    Kokkos::parallel_for(
-        "fracas::interface_forces", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const int i) {
-          double nrm[2], tan[2];
-          geo.frame(i, nrm, tan);
-          const InterfaceLaw L = table(law(i));
-          const double h = length(i), w = 0.5 * h;
-          bool broken = true;
-          for (int k = 0; k < 2; ++k) {
-            const int q = 2 * i + k;
-            double opening, slip;
-            geo.relative(i, k, nrm, tan, opening, slip);
-            CohesiveState cs{s(q, kDamage), s(q, kDamageType)};
-            const bool released = geo.handedOver(i, k, !L.cohesive || cs.damage >= 1.0, handover(i, k));
-            CohesiveTraction c{0.0, 0.0};
-            if (L.cohesive && !released) c = cohesiveTraction(L.cohesion, h, opening, slip, cs);
-            const double p = released ? 0.0 : contactPressure(L.cohesion.penalty, h, opening);
-            const FrictionParameters fp{fs(i, k), L.dynamicFriction, L.criticalSlip, pf(i)};
-            const double previousSlip = s(q, kLastSlip);
-            FrictionState fst{released ? 0.0 : s(q, kStick), s(q, kPath), previousSlip};
-            const double friction = released ? 0.0 : frictionTraction(fp, h, slip, p, fst);
-            const double sigma = c.normal - p;
-            const double dSlip = slip - previousSlip, dOpening = opening - s(q, kLastOpening);
-            s(q, kWorkNormal) += w * 0.5 * (s(q, kLastNormal) + sigma) * dOpening;
-            s(q, kWorkCohesiveShear) += w * 0.5 * (s(q, kLastCohesiveShear) + c.shear) * dSlip;
-            s(q, kWorkFriction) += w * 0.5 * (s(q, kLastFriction) + friction) * dSlip;
-            const double rate = dt > 0.0 ? dSlip / dt : 0.0;
-            s(q, kSlipRate) = rate;
-            if (s(q, kRuptureTime) < 0.0 && Kokkos::Experimental::fabs(rate) > threshold) s(q, kRuptureTime) = time;
-            s(q, kDamage) = cs.damage;
-            s(q, kDamageType) = cs.damageType;
-            s(q, kStick) = fst.stick;
-            s(q, kPath) = fst.path;
-            s(q, kLastSlip) = slip;
-            s(q, kLastOpening) = opening;
-            s(q, kLastNormal) = sigma;
-            s(q, kLastCohesiveShear) = c.shear;
-            s(q, kLastFriction) = friction;
-            if (cs.damage > 0.0 && times(i, kWeakeningTime) < 0.0) times(i, kWeakeningTime) = time;
-            broken = broken && cs.damage >= 1.0;
-            // The traction resists opening and slip: it pulls A towards B and B back.
-            const double shear = c.shear + friction;
-            for (int d = 0; d < 2; ++d) {
-              const double f = w * (sigma * nrm[d] + shear * tan[d]);
-              slot(4 * i + 2 * k, d) = f;
-              slot(4 * i + 2 * k + 1, d) = -f;
-            }
-          }
-          if (broken && times(i, kBreakTime) < 0.0) times(i, kBreakTime) = time;
-        });
+    InterfaceForceKernel<MemSpace, ConstNodalView>{geo,    law_,   lawTable_,    length_, frictionPenalty_,
+                                                   staticFriction_, handover_, endState_, interfaceState_,
+                                                   slotForce_, time,   dt,     threshold}
+        .run<ExecSpace>(static_cast<int>(n));
   }
   gatherSlots(gather_, slotForce_, force);
 }
@@ -392,7 +301,8 @@ InterfaceEnergy InterfaceSet::energy(const StepState& state) const {
   InterfaceEnergy total;
   const size_t n = numLocal();
   if (n == 0) return total;
-  const Geometry geo{mesh_->coordinates(), state.displacementOverlap, nodes_, offsetN_, offsetT_};
+  const Geometry<MemSpace, ConstNodalView> geo{mesh_->coordinates(), state.displacementOverlap, nodes_, offsetN_,
+                                               offsetT_};
   const auto law = law_;
   const auto table = lawTable_;
   const auto length = length_, pf = frictionPenalty_;

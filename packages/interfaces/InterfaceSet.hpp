@@ -26,7 +26,7 @@
 #include "fracas/Gather.hpp"
 #include "fracas/MeshData.hpp"
 #include "fracas/Module.hpp"
-#include "interfaces/CohesiveLaw.hpp"
+#include "interfaces/InterfaceKernel.hpp"
 
 #include <array>
 #include <cmath>
@@ -35,13 +35,6 @@
 
 namespace fracas::interfaces {
 
-// What many interfaces share.
-struct InterfaceLaw {
-  bool cohesive = true;           // false: friction and contact only (a fault)
-  CohesiveParameters cohesion{};  // cohesion.penalty is p^c, also the contact penalty when not cohesive
-  double dynamicFriction = 0.0, criticalSlip = 1.0;
-};
-
 // One interface of the set, with what varies per interface.
 struct InterfaceInput {
   InterfaceEdge edge;
@@ -49,14 +42,6 @@ struct InterfaceInput {
   std::array<double, 2> staticFriction{};    // f_s at each end (a nucleation patch lowers it on a fault)
   double frictionPenalty = 0.0;              // p^f [Pa]
 };
-
-// Per end state (the columns of the end state array).
-enum EndField : int {
-  kDamage, kDamageType, kStick, kPath, kLastSlip, kLastOpening, kLastNormal, kLastCohesiveShear, kLastFriction,
-  kWorkNormal, kWorkCohesiveShear, kWorkFriction, kSlipRate, kRuptureTime, kNumEndFields
-};
-// Per interface state: first time an end weakened (D > 0), first time both ends were broken (D = 1).
-enum InterfaceField : int { kWeakeningTime, kBreakTime, kNumInterfaceFields };
 
 struct InterfaceEnergy {
   double stored = 0.0, tensile = 0.0, shear = 0.0, friction = 0.0;  // [J/m]

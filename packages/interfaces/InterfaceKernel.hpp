@@ -1,0 +1,136 @@
+#pragma once
+// The interface forces of InterfaceSet (CohesiveLaw.hpp at both ends of every edge), written once for every Kokkos
+// execution space and needing nothing but Kokkos, so the portability tests build it against any Kokkos. Each
+// interface writes only its own slots (4 i + 2 k + side) and its own state rows: no races, no atomics.
+#include "interfaces/CohesiveLaw.hpp"
+
+#include <Kokkos_Core.hpp>
+
+namespace fracas::interfaces {
+
+// What many interfaces share.
+struct InterfaceLaw {
+  bool cohesive = true;           // false: friction and contact only (a fault)
+  CohesiveParameters cohesion{};  // cohesion.penalty is p^c, also the contact penalty when not cohesive
+  double dynamicFriction = 0.0, criticalSlip = 1.0;
+};
+
+// Per end state (the columns of the end state array).
+enum EndField : int {
+  kDamage, kDamageType, kStick, kPath, kLastSlip, kLastOpening, kLastNormal, kLastCohesiveShear, kLastFriction,
+  kWorkNormal, kWorkCohesiveShear, kWorkFriction, kSlipRate, kRuptureTime, kNumEndFields
+};
+// Per interface state: first time an end weakened (D > 0), first time both ends were broken (D = 1).
+enum InterfaceField : int { kWeakeningTime, kBreakTime, kNumInterfaceFields };
+
+// The interfaces' view of the deformed mesh.
+template <class MemSpace, class DisplacementView>
+struct Geometry {
+  Kokkos::View<const double* [2], MemSpace> X;
+  DisplacementView u;  // overlap displacement
+  Kokkos::View<int* [4], MemSpace> nodes;
+  Kokkos::View<double*, MemSpace> offsetN, offsetT;
+
+  // Unit normal (outward of A) and tangent of the current mid-line of the two sides.
+  KOKKOS_INLINE_FUNCTION void frame(int i, double n[2], double t[2]) const {
+    double d[2];
+    for (int c = 0; c < 2; ++c)
+      d[c] = X(nodes(i, 1), c) - X(nodes(i, 0), c) +
+             0.5 * (u(nodes(i, 1), c) + u(nodes(i, 3), c) - u(nodes(i, 0), c) - u(nodes(i, 2), c));
+    const double len = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1]);
+    t[0] = d[0] / len;
+    t[1] = d[1] / len;
+    n[0] = t[1];
+    n[1] = -t[0];
+  }
+  // Opening and slip of end k, offsets included.
+  KOKKOS_INLINE_FUNCTION void relative(int i, int k, const double n[2], const double t[2], double& opening,
+                                       double& slip) const {
+    const int a = nodes(i, k), b = nodes(i, 2 + k);
+    const double dx = u(b, 0) - u(a, 0), dy = u(b, 1) - u(a, 1);
+    opening = dx * n[0] + dy * n[1] + offsetN(i);
+    slip = dx * t[0] + dy * t[1] + offsetT(i);
+  }
+  // Distance between the two nodes of end k (they start at one point).
+  KOKKOS_INLINE_FUNCTION double distance(int i, int k) const {
+    const int a = nodes(i, k), b = nodes(i, 2 + k);
+    const double dx = u(b, 0) - u(a, 0), dy = u(b, 1) - u(a, 1);
+    return Kokkos::Experimental::sqrt(dx * dx + dy * dy);
+  }
+  // An end without cohesion whose nodes moved apart beyond its hand-over radius (> 0 only when the contact search
+  // covers the set) is no longer a pair: the search carries its contact.
+  KOKKOS_INLINE_FUNCTION bool handedOver(int i, int k, bool cohesionless, double radius) const {
+    return cohesionless && radius > 0.0 && distance(i, k) > radius;
+  }
+};
+
+// One evaluation of every interface: tractions at both ends into the slots, the state (damage, friction, work,
+// rupture and break times) advanced.
+template <class MemSpace, class DisplacementView>
+struct InterfaceForceKernel {
+  Geometry<MemSpace, DisplacementView> geo;
+  Kokkos::View<int*, MemSpace> law;               // per interface: index into table
+  Kokkos::View<InterfaceLaw*, MemSpace> table;
+  Kokkos::View<double*, MemSpace> length, pf;      // h [m], p^f [Pa]
+  Kokkos::View<double* [2], MemSpace> fs, handover;  // per end: f_s, hand-over radius [m] (0: never)
+  Kokkos::View<double**, MemSpace> s;              // (2 i + k, EndField)
+  Kokkos::View<double**, MemSpace> times;          // (i, InterfaceField)
+  Kokkos::View<double* [2], MemSpace> slot;        // 4 i + 2 k + side (0: A, 1: B)
+  double time, dt, threshold;  // time of this evaluation, step, slip rate that marks rupture
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    double nrm[2], tan[2];
+    geo.frame(i, nrm, tan);
+    const InterfaceLaw L = table(law(i));
+    const double h = length(i), w = 0.5 * h;
+    bool broken = true;
+    for (int k = 0; k < 2; ++k) {
+      const int q = 2 * i + k;
+      double opening, slip;
+      geo.relative(i, k, nrm, tan, opening, slip);
+      CohesiveState cs{s(q, kDamage), s(q, kDamageType)};
+      const bool released = geo.handedOver(i, k, !L.cohesive || cs.damage >= 1.0, handover(i, k));
+      CohesiveTraction c{0.0, 0.0};
+      if (L.cohesive && !released) c = cohesiveTraction(L.cohesion, h, opening, slip, cs);
+      const double p = released ? 0.0 : contactPressure(L.cohesion.penalty, h, opening);
+      const FrictionParameters fp{fs(i, k), L.dynamicFriction, L.criticalSlip, pf(i)};
+      const double previousSlip = s(q, kLastSlip);
+      FrictionState fst{released ? 0.0 : s(q, kStick), s(q, kPath), previousSlip};
+      const double friction = released ? 0.0 : frictionTraction(fp, h, slip, p, fst);
+      const double sigma = c.normal - p;
+      const double dSlip = slip - previousSlip, dOpening = opening - s(q, kLastOpening);
+      s(q, kWorkNormal) += w * 0.5 * (s(q, kLastNormal) + sigma) * dOpening;
+      s(q, kWorkCohesiveShear) += w * 0.5 * (s(q, kLastCohesiveShear) + c.shear) * dSlip;
+      s(q, kWorkFriction) += w * 0.5 * (s(q, kLastFriction) + friction) * dSlip;
+      const double rate = dt > 0.0 ? dSlip / dt : 0.0;
+      s(q, kSlipRate) = rate;
+      if (s(q, kRuptureTime) < 0.0 && Kokkos::Experimental::fabs(rate) > threshold) s(q, kRuptureTime) = time;
+      s(q, kDamage) = cs.damage;
+      s(q, kDamageType) = cs.damageType;
+      s(q, kStick) = fst.stick;
+      s(q, kPath) = fst.path;
+      s(q, kLastSlip) = slip;
+      s(q, kLastOpening) = opening;
+      s(q, kLastNormal) = sigma;
+      s(q, kLastCohesiveShear) = c.shear;
+      s(q, kLastFriction) = friction;
+      if (cs.damage > 0.0 && times(i, kWeakeningTime) < 0.0) times(i, kWeakeningTime) = time;
+      broken = broken && cs.damage >= 1.0;
+      // The traction resists opening and slip: it pulls A towards B and B back.
+      const double shear = c.shear + friction;
+      for (int d = 0; d < 2; ++d) {
+        const double f = w * (sigma * nrm[d] + shear * tan[d]);
+        slot(4 * i + 2 * k, d) = f;
+        slot(4 * i + 2 * k + 1, d) = -f;
+      }
+    }
+    if (broken && times(i, kBreakTime) < 0.0) times(i, kBreakTime) = time;
+  }
+
+  template <class ExecSpace>
+  void run(int numInterfaces) const {
+    Kokkos::parallel_for("fracas::interface_forces", Kokkos::RangePolicy<ExecSpace>(0, numInterfaces), *this);
+  }
+};
+
+}  // namespace fracas::interfaces

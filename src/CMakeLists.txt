@@ -6,6 +6,7 @@ target_sources(fracas PRIVATE
   fracas/Material.cpp
   fracas/EnergyLedger.cpp
   fracas/Collectives.cpp
+  fracas/Backend.cpp
   fracas/ModuleRegistry.cpp
   fracas/ExplicitIntegrator.cpp
 )

@@ -2,6 +2,7 @@
 
 #include "driver/EnergyLog.hpp"
 #include "driver/StopRequest.hpp"
+#include "fracas/Backend.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Version.hpp"
 #include "output/Checkpoint.hpp"
@@ -43,6 +44,8 @@ void writeSummary(const std::string& path, const Scene& scene, double wallSecond
       << "  \"fracas_version\": \"" << FRACAS_VERSION << "\",\n"
       << "  \"scene\": \"" << scene.settings().name << "\",\n"
       << "  \"ranks\": " << mesh.comm()->getSize() << ",\n"
+      << "  \"kokkos_backend\": \"" << backend().space << "\",\n"
+      << "  \"threads_per_rank\": " << backend().threads << ",\n"
       << "  \"nodes\": " << mesh.numGlobalNodes() << ",\n"
       << "  \"elements\": " << mesh.numGlobalElements() << ",\n"
       << "  \"time_step_s\": " << dt << ",\n"

@@ -1,5 +1,6 @@
 #include "driver/Scene.hpp"
 
+#include "fracas/Backend.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"
 #include "mesh/MeshBroadcast.hpp"
@@ -91,6 +92,7 @@ void Scene::printDerived(std::ostream& out) const {
   out << std::setprecision(6);
   out << "scene            " << settings_.name << "\n"
       << "ranks            " << ranks_ << "\n"
+      << "kokkos backend   " << describe(backend()) << " per rank\n"
       << "nodes            " << mesh_->numGlobalNodes() << "\n"
       << "elements         " << mesh_->numGlobalElements() << "\n"
       << "edge length      " << quality_.minEdge << " .. " << quality_.maxEdge << " m\n"

@@ -13,8 +13,20 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FRACAS_ENABLE_TESTS "Build the test suite" ON)
 option(FRACAS_ENABLE_BENCHMARKS "Build the Google Benchmark harness in bench/" ON)
 
+# Another Trilinos 13.2 than the system's, e.g. the OpenMP build of scripts/build-openmp-kokkos.sh --with-tpetra
+# (the "openmp" preset): its install prefix. Empty: Debian's (Serial Kokkos).
+set(FRACAS_TRILINOS_PREFIX "" CACHE PATH "Install prefix of the Trilinos 13.2 to build against (empty: the system's)")
+if(FRACAS_TRILINOS_PREFIX)
+  if(NOT EXISTS "${FRACAS_TRILINOS_PREFIX}/lib/cmake/Trilinos/TrilinosConfig.cmake")
+    message(FATAL_ERROR "FRACAS_TRILINOS_PREFIX=${FRACAS_TRILINOS_PREFIX} holds no lib/cmake/Trilinos/TrilinosConfig.cmake "
+                        "(build it with scripts/build-openmp-kokkos.sh --with-tpetra)")
+  endif()
+  list(PREPEND CMAKE_PREFIX_PATH "${FRACAS_TRILINOS_PREFIX}")
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(FracasDependencies)
+message(STATUS "Fracas: Trilinos ${Trilinos_VERSION} from ${Trilinos_DIR}")
 include(GNUInstallDirs)
 
 # One library, Fracas::fracas, assembled from the framework core (src/) and the physics and I/O packages

@@ -215,15 +215,15 @@ void ContactModule::addForces(const StepState& state, NodalView force) {
   if (activateSeparatedInterfaces()) rebuildActiveLists();
   if (activeNodes_.empty()) return;  // the same on every rank
   gatherDisplacements(state.displacementOwned);
+  if (restored_) {  // before the fresh nodes below: it keeps the restored ones from being reset
+    replicateRestoredState();
+    restored_ = false;
+  }
   for (int q : activeNodes_)
     if (fresh_[q]) {
       previous_(q, 0) = displacement_(q, 0);
       previous_(q, 1) = displacement_(q, 1);
     }
-  if (restored_) {
-    replicateRestoredState();
-    restored_ = false;
-  }
   std::fill(fresh_.begin(), fresh_.end(), 0);
 
   std::vector<std::array<double, 2>> x(surfaces_.nodes().size());

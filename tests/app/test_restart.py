@@ -1,5 +1,6 @@
 """A run stopped at step N and restarted gives the same final fields as one uninterrupted run, bitwise; also
-when the stop is a real SIGTERM, and when the restart uses another rank count."""
+when the stop is a real SIGTERM, when the restart uses another rank count, and with the contact search's
+state (fault pairs handed over to the search inside a damage zone)."""
 import os
 import signal
 import subprocess
@@ -54,6 +55,24 @@ class Restart(harness.WorkDirTest):
         self.assertEqual(stopped.returncode, 130, stopped.stdout + stopped.stderr)
         harness.run_fracas(["--restart", path], ranks=1, cwd=directory, check=True)
         self.assert_same_snapshots(self.final_fields(reference), self.final_fields(directory))
+
+    def test_contact_search_restart_on_two_ranks(self):
+        # Stopped after the pairs handed over (contact springs act), continued on 2 ranks.
+        text = harness.scene_text("zone_slide.xml")
+        reference, _, _ = self.run_in("reference", text)
+        directory, path, stopped = self.run_in("stopped", text, "--stop-after", "65000", check=False)
+        self.assertEqual(stopped.returncode, 130, stopped.stdout + stopped.stderr)
+        harness.run_fracas(["--restart", path], ranks=2, cwd=directory, check=True)
+        results = [os.path.join(d, "results", "zone_slide") for d in (reference, directory)]
+        with open(os.path.join(results[0], "energy.csv")) as f:
+            rows = [line.split(",") for line in f.read().splitlines()]
+        column = rows[0].index("contact springs")
+        at_stop = [r for r in rows[1:] if int(r[1]) <= 65000][-1]
+        self.assertGreater(float(at_stop[column]), 0.0, "the search should carry contacts before the stop")
+        fields = [h5py.File(os.path.join(r, "faults.h5"), "r")["fault"] for r in results]
+        for name in ("slip", "slip_rate", "shear_traction", "normal_traction"):
+            self.assertTrue(np.array_equal(np.array(fields[0][name]), np.array(fields[1][name])), f"{name} differs")
+        self.assert_same_snapshots(*[harness.snapshots(os.path.join(r, "fields.h5")) for r in results])
 
     def test_sigterm_checkpoints_and_restart_completes(self):
         text = long_scene()

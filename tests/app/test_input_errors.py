@@ -149,6 +149,17 @@ class BadFaultInput(InputErrorCase):
                                      'value="left, rigth"/></ParameterList>\n  <ParameterList name="Boundaries">')
         self.refused(text, "'rigth'", "Scene->Contact", "is not a boundary of the mesh", "right")
 
+    def test_contact_on_broken_interfaces_without_a_damage_zone(self):
+        text = self.planar().replace('<ParameterList name="Boundaries">',
+                                     '<ParameterList name="Contact"><Parameter name="Broken interfaces" type="bool" '
+                                     'value="true"/></ParameterList>\n  <ParameterList name="Boundaries">')
+        self.refused(text, "'Broken interfaces'", "Scene->Contact", "needs a Scene->Damage Zone")
+
+    def test_contact_that_searches_nothing(self):
+        text = self.planar().replace('<ParameterList name="Boundaries">',
+                                     '<ParameterList name="Contact"></ParameterList>\n  <ParameterList name="Boundaries">')
+        self.refused(text, "Scene->Contact", "searches nothing")
+
     def test_fault_that_would_slip_at_once(self):
         text = self.planar().replace('name="Static friction" type="double" value="0.6"',
                                      'name="Static friction" type="double" value="0.35"')

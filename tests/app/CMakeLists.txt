@@ -25,3 +25,14 @@ set_tests_properties(app_depth_series PROPERTIES LABELS "app;interfaces")
 add_test(NAME rough_fault COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rough_fault.py)
 set_tests_properties(rough_fault PROPERTIES LABELS "unit;faults")
 set_tests_properties(app_complex_faults PROPERTIES LABELS "app;physics;faults;mpi" PROCESSORS 2)
+
+# The OpenMP build only: a whole run on 1 and 2 threads, and against a Serial build's fracas (docs/backends.md).
+if(Kokkos_DEVICES MATCHES "OPENMP")
+  set(FRACAS_SERIAL_BINARY "${PROJECT_SOURCE_DIR}/build/app/fracas" CACHE FILEPATH
+      "fracas of a Serial build, for the OpenMP build's backend comparison")
+  add_test(NAME app_backends
+           COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_backends.py --fracas $<TARGET_FILE:fracas_app>
+                   --mpirun ${FRACAS_MPIEXEC})
+  set_tests_properties(app_backends PROPERTIES LABELS "app;portability" PROCESSORS 2
+                       ENVIRONMENT "FRACAS_SERIAL_BINARY=${FRACAS_SERIAL_BINARY}")
+endif()

@@ -27,10 +27,11 @@ def options():
     return _options
 
 
-def run_fracas(args, ranks=1, cwd=None, timeout=300, check=False):
-    """Runs fracas (under mpirun) and returns the CompletedProcess with text output."""
+def run_fracas(args, ranks=1, cwd=None, timeout=300, check=False, fracas=None):
+    """Runs fracas (under mpirun; `fracas`: another executable than --fracas) and returns the CompletedProcess
+    with text output."""
     o = options()
-    command = [o.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), o.fracas] + list(args)
+    command = [o.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), fracas or o.fracas] + list(args)
     result = subprocess.run(command, cwd=cwd, capture_output=True, text=True, timeout=timeout)
     if check and result.returncode != 0:
         raise AssertionError(f"{' '.join(command)} failed ({result.returncode}):\n{result.stdout}\n{result.stderr}")

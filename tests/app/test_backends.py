@@ -1,0 +1,70 @@
+"""The backends give the same run (OpenMP build only; issue 6). The quick S = 1.0 scene with damage, run by this
+build's fracas on OpenMP with 1 and with 2 threads and by a Serial build's fracas (FRACAS_SERIAL_BINARY, set by
+CMake when such a build exists): the fracture traces, the fault time series and the snapshots must be bitwise the
+same, since every kernel gathers per-item results in a fixed order. The energy budget sums over items with
+parallel reductions, whose order depends on the thread count: it must agree to 1e-13 of each entry's scale."""
+import csv
+import json
+import os
+import shutil
+
+import h5py
+import numpy as np
+
+import harness
+
+ROOT = os.path.dirname(os.path.dirname(harness.HERE))
+SCENE = os.path.join(ROOT, "input", "planar_s1.0_damage_quick.xml")
+
+
+def datasets(path):
+    out = {}
+    with h5py.File(path, "r") as f:
+        f.visititems(lambda name, obj: out.__setitem__(name, np.array(obj)) if isinstance(obj, h5py.Dataset) else None)
+    return out
+
+
+class Backends(harness.WorkDirTest):
+    def run_with(self, label, binary, *kokkos_args):
+        directory = os.path.join(self.work, label)
+        os.makedirs(directory)
+        shutil.copy(SCENE, directory)
+        harness.run_fracas(["--quiet", "planar_s1.0_damage_quick.xml"] + list(kokkos_args), cwd=directory,
+                           check=True, timeout=900, fracas=binary)
+        return os.path.join(directory, "results", "planar_s1.0_damage_quick")
+
+    def assert_same_run(self, a, b, what):
+        for name in ("traces.h5", "faults.h5", "fields.h5"):
+            da, db = datasets(os.path.join(a, name)), datasets(os.path.join(b, name))
+            self.assertEqual(sorted(da), sorted(db), f"{what}: {name} holds other datasets")
+            for key in da:
+                self.assertTrue(np.array_equal(da[key], db[key]), f"{what}: {name}/{key} differs")
+        with open(os.path.join(a, "energy.csv")) as fa, open(os.path.join(b, "energy.csv")) as fb:
+            ra, rb = list(csv.DictReader(fa)), list(csv.DictReader(fb))
+        self.assertEqual(len(ra), len(rb))
+        for column in ra[0]:
+            if column in ("time", "step", "balance", "relative balance error"):
+                continue
+            x = np.array([float(r[column]) for r in ra])
+            y = np.array([float(r[column]) for r in rb])
+            scale = max(np.abs(x).max(), 1e-300)
+            self.assertLessEqual(np.abs(x - y).max() / scale, 1e-13, f"{what}: energy '{column}'")
+
+    def test_openmp_threads_and_serial_agree(self):
+        os.environ["OMP_PROC_BIND"] = "false"  # Kokkos warns without it
+        one = self.run_with("openmp1", harness.options().fracas, "--kokkos-threads=1")
+        two = self.run_with("openmp2", harness.options().fracas, "--kokkos-threads=2")
+        for run, threads in ((one, 1), (two, 2)):
+            with open(os.path.join(run, "summary.json")) as f:
+                summary = json.load(f)
+            self.assertEqual((summary["kokkos_backend"], summary["threads_per_rank"]), ("OpenMP", threads))
+        self.assert_same_run(one, two, "OpenMP 1 against 2 threads")
+        serial = os.environ.get("FRACAS_SERIAL_BINARY", "")
+        if not os.path.exists(serial):
+            self.skipTest("no Serial build to compare with (FRACAS_SERIAL_BINARY)")
+        reference = self.run_with("serial", serial)
+        self.assert_same_run(reference, two, "Serial against OpenMP")
+
+
+if __name__ == "__main__":
+    harness.main()

@@ -12,8 +12,9 @@ prefix=$(nice -n 19 "$root/scripts/build-openmp-kokkos.sh" | tee /dev/stderr |
          sed -n 's/^FRACAS_KOKKOS_OPENMP_PREFIX=//p' | tail -n 1)
 [ -n "$prefix" ] || { echo "run-portability-tests: no Kokkos prefix from build-openmp-kokkos.sh" >&2; exit 1; }
 build="$root/build-portability"
-cmake -S "$root/tests/portability" -B "$build" -DCMAKE_PREFIX_PATH="$prefix" > "$build.configure.log" 2>&1 ||
-  { cat "$build.configure.log"; exit 1; }
+mkdir -p "$build"
+cmake -S "$root/tests/portability" -B "$build" -DCMAKE_PREFIX_PATH="$prefix" > "$build/configure.log" 2>&1 ||
+  { cat "$build/configure.log"; exit 1; }
 make -C "$build" -j "${FRACAS_JOBS:-2}" --no-print-directory
 ctest --test-dir "$build" --output-on-failure
 [ "$bench" -eq 1 ] || exit 0

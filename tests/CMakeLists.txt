@@ -31,3 +31,8 @@ foreach(dir core mesh output interfaces contact physics app install)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# The kernels on Serial against OpenMP: in an OpenMP build here too (elsewhere scripts/run-portability-tests.sh
+# builds the directory as a project of its own against a Kokkos-only prefix).
+if(Kokkos_DEVICES MATCHES "OPENMP")
+  add_subdirectory(portability)
+endif()

@@ -1,24 +1,29 @@
 # Kernel portability tests and benchmarks: a project of its own, built against a Kokkos with both the Serial and
 # the OpenMP backends (scripts/build-openmp-kokkos.sh; Debian's has Serial only), needing nothing else of
 # Fracas' dependencies. scripts/run-portability-tests.sh configures, builds and runs it.
+# Inside an OpenMP build of Fracas (tests/CMakeLists.txt adds it there) it uses that build's Kokkos.
 cmake_minimum_required(VERSION 3.18)
-project(FracasPortability LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  project(FracasPortability LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  find_package(Kokkos 3.4 REQUIRED)
+  kokkos_check(DEVICES Serial OpenMP)  # fails the configuration, naming the backend, if one is missing
+  find_package(GTest REQUIRED)
+  set(kokkos_target Kokkos::kokkos)
+else()
+  set(kokkos_target Fracas::TrilinosDeps)  # Trilinos' Kokkos with its include directories and OpenMP flags
 endif()
-
-find_package(Kokkos 3.4 REQUIRED)
-kokkos_check(DEVICES Serial OpenMP)  # fails the configuration, naming the backend, if one is missing
-find_package(GTest REQUIRED)
-find_package(benchmark)
+find_package(benchmark QUIET)
 
 set(FRACAS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 add_library(fracas_kernels INTERFACE)
 target_include_directories(fracas_kernels INTERFACE ${FRACAS_SOURCE_DIR}/src ${FRACAS_SOURCE_DIR}/packages
                                                     ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fracas_kernels INTERFACE Kokkos::kokkos)
+target_link_libraries(fracas_kernels INTERFACE ${kokkos_target})
 
 enable_testing()
 add_executable(test_kernel_portability test_kernel_portability.cpp)

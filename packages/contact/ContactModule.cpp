@@ -3,7 +3,6 @@
 #include "contact/TriangleSearch.hpp"
 #include "fracas/Collectives.hpp"
 #include "fracas/EnergyLedger.hpp"
-#include "fracas/Errors.hpp"
 #include "interfaces/InterfaceSet.hpp"
 
 #include <algorithm>

@@ -1,6 +1,5 @@
 #include "contact/ContactSurfaces.hpp"
 
-#include "fracas/Errors.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -44,7 +44,6 @@ std::string at(double x, double y) {
   return out.str();
 }
 
-
 }  // namespace
 
 double cohesiveFrictionPenalty(double staticFriction, double normalStress, const CohesiveParameters& cohesion) {
@@ -256,10 +255,10 @@ void InterfaceSet::addForces(const StepState& state, NodalView force) {
                                                  offsetT_};
     // The forces are asked for at the end of the step (u_{n+1}) before the integrator advances its clock.
     const double time = state.time + state.dt, dt = state.dt, threshold = ruptureThreshold_;
-    InterfaceForceKernel<MemSpace, ConstNodalView>{geo,    law_,   lawTable_,    length_, frictionPenalty_,
-                                                   staticFriction_, handover_, endState_, interfaceState_,
-                                                   slotForce_, time,   dt,     threshold}
-        .run<ExecSpace>(static_cast<int>(n));
+    const InterfaceForceKernel<MemSpace, ConstNodalView> kernel{
+        geo,       law_, lawTable_, length_, frictionPenalty_, staticFriction_, handover_, endState_, interfaceState_,
+        slotForce_, time, dt,       threshold};
+    kernel.run<ExecSpace>(static_cast<int>(n));
   }
   gatherSlots(gather_, slotForce_, force);
 }

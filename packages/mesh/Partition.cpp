@@ -52,6 +52,12 @@ std::vector<int> partitionElements(const MeshData& mesh, int parts) {
   }
   offsets[elements] = static_cast<idx_t>(3 * elements);
 
+  // Work per element: 1, plus the interfaces it computes as their element A, each about four elements' worth (the
+  // interface kernel against the element kernel, bench_damage), so a damage zone is spread over the ranks too.
+  constexpr idx_t interfaceWeight = 4;
+  std::vector<idx_t> work(elements, 1);
+  for (const auto& edge : mesh.interfaces) work.at(edge.elementA) += interfaceWeight;
+
   idx_t options[METIS_NOPTIONS];
   METIS_SetDefaultOptions(options);
   options[METIS_OPTION_SEED] = metisSeed;
@@ -60,7 +66,7 @@ std::vector<int> partitionElements(const MeshData& mesh, int parts) {
   idx_t ncommon = 2;  // neighbours share an edge
   idx_t nparts = parts, edgeCut = 0;
   std::vector<idx_t> elementPart(elements), nodePart(nodes);
-  const int status = METIS_PartMeshDual(&ne, &nn, offsets.data(), connectivity.data(), nullptr, nullptr, &ncommon,
+  const int status = METIS_PartMeshDual(&ne, &nn, offsets.data(), connectivity.data(), work.data(), nullptr, &ncommon,
                                         &nparts, nullptr, options, &edgeCut, elementPart.data(), nodePart.data());
   if (status != METIS_OK) {
     throw RunError("METIS could not partition the mesh into " + std::to_string(parts) +

@@ -70,7 +70,11 @@ ExplicitIntegrator::ExplicitIntegrator(const Discretization& mesh, std::vector<s
       "fracas::any_dashpot", Kokkos::RangePolicy<ExecSpace>(0, n),
       KOKKOS_LAMBDA(const int i, double& s) { s += std::abs(dashpots(i, 0)) + std::abs(dashpots(i, 1)); },
       anyDashpot);
-  hasDashpots_ = anyDashpot > 0.0;
+  // One velocity update for all ranks: the damped formula rounds differently even where a node has no dashpot,
+  // so a rank without dashpots must use it too, or results would depend on the partition.
+  double anyDashpotGlobal = 0.0;
+  Teuchos::reduceAll(*mesh.comm(), Teuchos::REDUCE_MAX, 1, &anyDashpot, &anyDashpotGlobal);
+  hasDashpots_ = anyDashpotGlobal > 0.0;
 
   double minMass = std::numeric_limits<double>::infinity();
   const auto mass = mass_;

@@ -43,6 +43,7 @@ class DamageRuptures(unittest.TestCase):
         for label, text, ranks, name in (("no zone", scene("planar_s1.0_quick"), 1, "planar_s1.0_quick"),
                                          ("damage", scene(DAMAGE), 1, DAMAGE),
                                          ("damage np2", scene(DAMAGE), 2, DAMAGE),
+                                         ("damage np3", scene(DAMAGE), 3, DAMAGE),
                                          ("high cohesion", high_cohesion(scene(DAMAGE)), 1, "high_cohesion")):
             directory = os.path.join(cls.work, label.replace(" ", "_"))
             os.makedirs(directory)
@@ -96,13 +97,15 @@ class DamageRuptures(unittest.TestCase):
             print(f"x = {xx:.0f} m: rupture at {reference:.4f} s without damage, {damaged:.4f} s with damage")
             self.assertGreater(damaged, reference)
 
-    def test_two_ranks_match_one(self):
-        a, b = self.traces("damage"), self.traces("damage np2")
-        for name in a:
-            self.assertTrue(np.array_equal(a[name], b[name]), f"traces {name} differ between 1 and 2 ranks")
-        fa, fb = self.fault("damage"), self.fault("damage np2")
-        for name in fa:
-            self.assertTrue(np.array_equal(fa[name], fb[name]), f"fault {name} differs between 1 and 2 ranks")
+    def test_two_and_three_ranks_match_one(self):
+        # A rank whose part has no absorbing boundary must update velocities as the others do (it did not, once).
+        for ranks in (2, 3):
+            a, b = self.traces("damage"), self.traces(f"damage np{ranks}")
+            for name in a:
+                self.assertTrue(np.array_equal(a[name], b[name]), f"traces {name} differ between 1 and {ranks} ranks")
+            fa, fb = self.fault("damage"), self.fault(f"damage np{ranks}")
+            for name in fa:
+                self.assertTrue(np.array_equal(fa[name], fb[name]), f"fault {name} differs between 1 and {ranks} ranks")
 
     def test_restart_on_two_ranks_continues_bitwise(self):
         directory = os.path.join(self.work, "restarted")

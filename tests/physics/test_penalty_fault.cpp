@@ -2,6 +2,7 @@
 // elements over the fault carries f_d times its normal load once weakened, and the quick S = 1.0 rupture arrives at
 // +-10 R0 when the split-node method says it does.
 #include "SceneText.hpp"
+#include "SlidingBlock.hpp"
 #include "faults/PenaltyFault.hpp"
 
 #include <gtest/gtest.h>
@@ -103,24 +104,10 @@ TEST(PenaltyFault, SlidingBlockCarriesDynamicFrictionTimesNormalLoad) {
   auto& integrator = scene->integrator();
   integrator.initialize();
 
-  // Lumped mass of the upper body (triangles above the fault), on rank 0.
+  // The upper body (triangles above the fault), on rank 0.
   const auto& nodes = scene->mesh().rootNodes();
-  const auto& triangles = scene->mesh().rootTriangles();
-  std::vector<double> mass(nodes.size(), 0.0);
-  double total = 0.0;
-  for (const auto& t : triangles) {
-    const auto &a = nodes[t[0]], &b = nodes[t[1]], &c = nodes[t[2]];
-    if ((a[1] + b[1] + c[1]) / 3.0 <= 0.0) continue;
-    const double area = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
-    for (auto n : t) mass[n] += rho * area / 3.0;
-    total += rho * area;
-  }
-  auto centre = [&]() {  // collective; meaningful on rank 0
-    const auto u = test::rootField(*scene, "displacement");
-    double x = 0.0;
-    for (size_t i = 0; i < mass.size(); ++i) x += mass[i] * u[2 * i];
-    return total > 0.0 ? x / total : 0.0;
-  };
+  const test::UpperBody body = test::upperBody(*scene, rho);
+  auto centre = [&]() { return test::centreX(*scene, body); };
   // The centre of mass of the upper body at three equally spaced times after weakening:
   // a = (x2 - 2 x1 + x0) / tau^2, its friction = applied - M a (the side loads sigma0 . n cancel in x).
   const long steps = scene->numSteps(), first = steps / 5, span = (steps - first) / 2;
@@ -133,7 +120,7 @@ TEST(PenaltyFault, SlidingBlockCarriesDynamicFrictionTimesNormalLoad) {
   const double wall = seconds(start);
   const double tau = span * integrator.timeStep();
   const double acceleration = (x[2] - 2.0 * x[1] + x[0]) / (tau * tau);
-  const double friction = (sxy + extra) * L - total * acceleration, expected = fd * -syy * L;
+  const double friction = (sxy + extra) * L - body.mass * acceleration, expected = fd * -syy * L;
 
   // The fault's own account at the end: sum of shear over sum of normal traction on the plus nodes.
   const auto all = scene->mesh().gatherToRoot(Location::Node, 5,

@@ -4,6 +4,7 @@
 // three element lengths, as the penalty fault's sliding test (test_penalty_fault) does: once weakened it must
 // carry f_d times its normal load (within 1 %), with the energy budget closed, at 1 and 2 ranks alike.
 #include "SceneText.hpp"
+#include "SlidingBlock.hpp"
 #include "contact/ContactModule.hpp"
 #include "driver/EnergyLog.hpp"
 #include "fracas/EnergyLedger.hpp"
@@ -11,26 +12,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 
 using namespace fracas;
+using test::list;
+using test::param;
+using test::text;
 
 namespace {
 
-std::string param(const std::string& name, double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << "<Parameter name=\"" << name << "\" type=\"double\" value=\"" << value << "\"/>\n";
-  return out.str();
-}
-std::string text(const std::string& name, const std::string& value) {
-  return "<Parameter name=\"" + name + "\" type=\"string\" value=\"" + value + "\"/>\n";
-}
 std::string flag(const std::string& name, bool value) {
   return "<Parameter name=\"" + name + "\" type=\"bool\" value=\"" + (value ? "true" : "false") + "\"/>\n";
-}
-std::string list(const std::string& name, const std::string& body) {
-  return "<ParameterList name=\"" + name + "\">\n" + body + "</ParameterList>\n";
 }
 
 bool isRoot() { return Tpetra::getDefaultComm()->getRank() == 0; }
@@ -70,23 +61,8 @@ TEST(ZoneSliding, FaultInsideZoneSlidesThreeElementsWithDynamicFrictionTimesNorm
   integrator.initialize();
   const double initialEnergy = integrator.energy().total();
 
-  const auto& nodes = scene->mesh().rootNodes();
-  const auto& triangles = scene->mesh().rootTriangles();
-  std::vector<double> mass(nodes.size(), 0.0);
-  double total = 0.0;
-  for (const auto& t : triangles) {
-    const auto &a = nodes[t[0]], &b = nodes[t[1]], &c = nodes[t[2]];
-    if ((a[1] + b[1] + c[1]) / 3.0 <= 0.0) continue;
-    const double area = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
-    for (auto n : t) mass[n] += rho * area / 3.0;
-    total += rho * area;
-  }
-  auto centre = [&]() {  // collective; meaningful on rank 0
-    const auto u = test::rootField(*scene, "displacement");
-    double x = 0.0;
-    for (size_t i = 0; i < mass.size(); ++i) x += mass[i] * u[2 * i];
-    return total > 0.0 ? x / total : 0.0;
-  };
+  const test::UpperBody body = test::upperBody(*scene, rho);
+  auto centre = [&]() { return test::centreX(*scene, body); };
   const long steps = scene->numSteps(), first = steps / 5, span = (steps - first) / 2;
   std::vector<double> x;
   size_t maxPairs = 0;
@@ -97,7 +73,7 @@ TEST(ZoneSliding, FaultInsideZoneSlidesThreeElementsWithDynamicFrictionTimesNorm
   }
   const double tau = span * integrator.timeStep();
   const double acceleration = (x[2] - 2.0 * x[1] + x[0]) / (tau * tau);
-  const double friction = (sxy + extra) * L - total * acceleration, expected = fd * -syy * L;
+  const double friction = (sxy + extra) * L - body.mass * acceleration, expected = fd * -syy * L;
   const double balance = driver::EnergyLog::relativeBalanceError(integrator.energy(), initialEnergy);
   if (isRoot()) {
     std::cout << "dt " << integrator.timeStep() << " s, " << integrator.stepCount() << " steps; block moved "

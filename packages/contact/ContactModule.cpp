@@ -68,6 +68,8 @@ void ContactModule::setup(const SetupContext& context) {
   activeNode_.assign(n, 0);
   isSlave_.assign(n, 0);
   fresh_.assign(n, 0);
+  positions_.assign(n, {0.0, 0.0});
+  inContact_.assign(n, 0);
   separated_.clear();
   for (const auto* set : sets_) separated_.emplace_back(set->numGlobal(), 0);
   for (size_t f = 0; f < surfaces_.faces().size(); ++f)
@@ -225,7 +227,7 @@ void ContactModule::addForces(const StepState& state, NodalView force) {
     }
   std::fill(fresh_.begin(), fresh_.end(), 0);
 
-  std::vector<std::array<double, 2>> x(surfaces_.nodes().size());
+  auto& x = positions_;  // only the active nodes' rows are read
   for (int q : activeNodes_) x[q] = {reference_(q, 0) + displacement_(q, 0), reference_(q, 1) + displacement_(q, 1)};
   const std::vector<ContactPair> pairs = TriangleSearch(surfaces_).find(x, slaves_, activeTriangles_, activeFace_);
   numPairs_ = pairs.size();
@@ -236,7 +238,8 @@ void ContactModule::addForces(const StepState& state, NodalView force) {
     Kokkos::realloc(pairXi_, capacity);
     Kokkos::realloc(pairEnergy_, capacity);
   }
-  std::vector<char> inContact(surfaces_.nodes().size(), 0);
+  auto& inContact = inContact_;
+  for (int q : slaves_) inContact[q] = 0;
   for (size_t p = 0; p < numPairs_; ++p) {
     const auto& face = surfaces_.faces()[pairs[p].face];
     const auto& tri = surfaces_.triangles()[face.triangle];

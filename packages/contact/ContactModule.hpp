@@ -15,6 +15,7 @@
 #include "contact/ContactSurfaces.hpp"
 #include "fracas/Module.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,9 @@ class ContactModule : public Module {
   std::vector<std::vector<char>> separated_;    // per set and global interface: its faces are in the search
   std::vector<char> activeFace_, activeTriangle_, activeNode_, isSlave_, fresh_;
   std::vector<int> activeTriangles_, activeNodes_, slaves_;  // ascending
+  // Per-step scratch, kept to avoid a mesh-sized allocation each step: current positions, in contact this step.
+  std::vector<std::array<double, 2>> positions_;
+  std::vector<char> inContact_;
   std::vector<int> ownedActive_;  // this rank's active nodes, ascending
   std::vector<int> gatherOrder_;  // the node of each gathered displacement (rank-major)
   std::vector<int> gatherCounts_;  // values each rank sends in the displacement gather

@@ -41,13 +41,14 @@ int ContactSurfaces::addFace(const MeshData& mesh, long long element, long long 
 }
 
 void ContactSurfaces::addBoundary(const MeshData& mesh, const std::vector<Edge>& edges, int surface, double penalty) {
-  // The triangle of each boundary edge: the one that has it as a side.
-  std::map<std::pair<long long, long long>, long long> elementOfEdge;
-  for (size_t e = 0; e < mesh.triangles.size(); ++e)
-    for (int c = 0; c < 3; ++c) {
-      const long long a = mesh.triangles[e][c], b = mesh.triangles[e][(c + 1) % 3];
-      elementOfEdge[{std::min(a, b), std::max(a, b)}] = static_cast<long long>(e);
-    }
+  // The triangle of each boundary edge: the one that has it as a side (built once for all surfaces).
+  auto& elementOfEdge = elementOfEdge_;
+  if (elementOfEdge.empty())
+    for (size_t e = 0; e < mesh.triangles.size(); ++e)
+      for (int c = 0; c < 3; ++c) {
+        const long long a = mesh.triangles[e][c], b = mesh.triangles[e][(c + 1) % 3];
+        elementOfEdge[{std::min(a, b), std::max(a, b)}] = static_cast<long long>(e);
+      }
   const long long body = -1 - surface;
   for (const auto& edge : edges) {
     const long long element = elementOfEdge.at({std::min(edge[0], edge[1]), std::max(edge[0], edge[1])});

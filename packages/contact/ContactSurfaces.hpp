@@ -69,6 +69,7 @@ class ContactSurfaces {
   std::map<long long, int> nodeOf_, triangleOf_;
   std::map<std::pair<int, long long>, std::array<int, 2>> interfaceFaces_;
   std::map<std::array<double, 2>, double> vertexRadius_;
+  std::map<std::pair<long long, long long>, long long> elementOfEdge_;  // (min, max node) -> element
   double largestEdge_ = 0.0;
 };
 

@@ -34,11 +34,6 @@ size_t nonZero(const std::vector<double>& v) {
 
 }  // namespace
 
-TEST(Portability, ReportsTheBackends) {
-  std::cout << "Serial against OpenMP with " << Kokkos::OpenMP::concurrency() << " thread(s)\n";
-  EXPECT_GE(Kokkos::OpenMP::concurrency(), 1);
-}
-
 TEST(Portability, ElementForcesAndGatherAreBitwiseTheSame) {
   ElementCase<Kokkos::Serial> serial(60, 40, 7);
   ElementCase<Kokkos::OpenMP> openmp(60, 40, 7);
@@ -86,6 +81,7 @@ TEST(Portability, ContactPairsAreBitwiseTheSame) {
 
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard kokkos(argc, argv);
+  std::cout << "Serial against OpenMP with " << Kokkos::OpenMP::concurrency() << " thread(s)\n";
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }

@@ -7,9 +7,11 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bench=0
 [ "${1:-}" = "--bench" ] && bench=1
-# The library build is niced so that it never starves other work on the machine.
-prefix=$(nice -n 19 "$root/scripts/build-openmp-kokkos.sh" | tee /dev/stderr |
-         sed -n 's/^FRACAS_KOKKOS_OPENMP_PREFIX=//p' | tail -n 1)
+# The library build is niced so that it never starves other work on the machine. Its log is shown, then parsed
+# (not through `tee /dev/stderr`, which would truncate a log file the caller redirected stderr to).
+log=$(nice -n 19 "$root/scripts/build-openmp-kokkos.sh")
+printf '%s\n' "$log"
+prefix=$(printf '%s\n' "$log" | sed -n 's/^FRACAS_KOKKOS_OPENMP_PREFIX=//p' | tail -n 1)
 [ -n "$prefix" ] || { echo "run-portability-tests: no Kokkos prefix from build-openmp-kokkos.sh" >&2; exit 1; }
 build="$root/build-portability"
 mkdir -p "$build"

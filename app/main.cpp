@@ -7,10 +7,12 @@
 #include "driver/StopRequest.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Version.hpp"
+#include "output/Hdf5Status.hpp"
 
 #include <Tpetra_Core.hpp>
 #include <mpi.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -33,6 +35,12 @@ int fail(const Teuchos::Comm<int>& comm, const std::string& what, int code) {
   std::cerr << "fracas: error: " << what << std::endl;
   // Ranks that failed alone must not leave the others waiting in a collective call.
   if (comm.getSize() > 1) MPI_Abort(MPI_COMM_WORLD, code);
+  // HDF5 objects left open by a failed write (a full disk) make HDF5's clean-up in MPI_Finalize crash: leave
+  // without it, keeping the exit code. The output files are closed or set aside already.
+  if (fracas::hdf5::openObjectCount() > 0) {
+    std::cout.flush();
+    std::_Exit(code);
+  }
   return code;
 }
 

@@ -1,6 +1,7 @@
 # The framework core: physics-free.
 target_sources(fracas PRIVATE
   fracas/Parameters.cpp
+  fracas/SceneNumbers.cpp
   fracas/StateRegistry.cpp
   fracas/Discretization.cpp
   fracas/Material.cpp

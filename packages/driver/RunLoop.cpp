@@ -34,13 +34,31 @@ std::string formatSeconds(double s) {
   return out.str();
 }
 
+// JSON has no inf or NaN: a non-finite value is written as null.
+std::string jsonNumber(double value) {
+  if (!std::isfinite(value)) return "null";
+  std::ostringstream out;
+  out << std::setprecision(10) << value;
+  return out.str();
+}
+
+// The largest |balance error| and max speed seen at the energy rows of the run, kept across restarts.
+struct RunPeaks {
+  double balanceError = 0.0;
+  double maxSpeed = 0.0;
+  void update(double balance, double speed) {
+    balanceError = std::max(balanceError, std::abs(balance));
+    maxSpeed = std::max(maxSpeed, speed);
+  }
+};
+
 void writeSummary(const std::string& path, const Scene& scene, double wallSeconds, long stepsRun,
-                  double balanceError, double maxSpeed) {
+                  double balanceError, double maxSpeed, const RunPeaks& peaks) {
   const auto& mesh = scene.mesh();
   const double dt = scene.integrator().timeStep();
   const double updatesPerSecond = wallSeconds > 0 ? mesh.numGlobalElements() * stepsRun / wallSeconds : 0.0;
   std::ofstream out(path);
-  out << std::setprecision(10) << "{\n"
+  out << "{\n"
       << "  \"fracas_version\": \"" << FRACAS_VERSION << "\",\n"
       << "  \"scene\": \"" << scene.settings().name << "\",\n"
       << "  \"ranks\": " << mesh.comm()->getSize() << ",\n"
@@ -48,15 +66,18 @@ void writeSummary(const std::string& path, const Scene& scene, double wallSecond
       << "  \"threads_per_rank\": " << backend().threads << ",\n"
       << "  \"nodes\": " << mesh.numGlobalNodes() << ",\n"
       << "  \"elements\": " << mesh.numGlobalElements() << ",\n"
-      << "  \"time_step_s\": " << dt << ",\n"
-      << "  \"stable_time_step_s\": " << scene.stableLimit().dt << ",\n"
+      << "  \"time_step_s\": " << jsonNumber(dt) << ",\n"
+      << "  \"stable_time_step_s\": " << jsonNumber(scene.stableLimit().dt) << ",\n"
       << "  \"steps\": " << scene.integrator().stepCount() << ",\n"
       << "  \"steps_this_run\": " << stepsRun << ",\n"
-      << "  \"simulated_time_s\": " << scene.integrator().time() << ",\n"
-      << "  \"wall_time_s\": " << wallSeconds << ",\n"
-      << "  \"element_updates_per_s\": " << updatesPerSecond << ",\n"
-      << "  \"max_speed_m_per_s\": " << maxSpeed << ",\n"
-      << "  \"energy_balance_relative_error\": " << balanceError << "\n"
+      << "  \"simulated_time_s\": " << jsonNumber(scene.integrator().time()) << ",\n"
+      << "  \"wall_time_s\": " << jsonNumber(wallSeconds) << ",\n"
+      << "  \"element_updates_per_s\": " << jsonNumber(updatesPerSecond) << ",\n"
+      << "  \"max_speed_m_per_s\": " << jsonNumber(maxSpeed) << ",\n"
+      << "  \"peak_max_speed_m_per_s\": " << jsonNumber(peaks.maxSpeed) << ",\n"
+      << "  \"energy_balance_relative_error\": " << jsonNumber(balanceError) << ",\n"
+      << "  \"peak_energy_balance_relative_error\": " << jsonNumber(peaks.balanceError) << ",\n"
+      << "  \"energy_balance_tolerance\": " << jsonNumber(scene.settings().run.balanceTolerance) << "\n"
       << "}\n";
 }
 
@@ -76,16 +97,24 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
   registry.add({"initial energy", Location::Global, {"value"}, "J/m", false, true,
                 [&](std::vector<double>& v) { v = {initialTotal}; },
                 [&](const std::vector<double>& v) { initialTotal = v.at(0); }});
+  RunPeaks peaks;
+  registry.add({"run peaks", Location::Global, {"balance error", "max speed"}, "-", false, true,
+                [&](std::vector<double>& v) { v = {peaks.balanceError, peaks.maxSpeed}; },
+                [&](const std::vector<double>& v) { peaks = {v.at(0), v.at(1)}; }});
 
   RunDirectory directory(settings.output.directory,
                          options.restart ? RunDirectory::Mode::Resume : RunDirectory::Mode::Fresh, comm);
   try {
     long resumeStep = -1;
     if (options.restart) {
-      const CheckpointInfo info = readLatestCheckpoint(directory.checkpointPath(), mesh, registry);
+      const CheckpointInfo info = readLatestCheckpoint(directory.checkpointPath(), mesh, registry, scene.record());
       integrator.restored();
       resumeStep = info.step;
-      if (root && !quiet) std::cout << "restarting from step " << info.step << " (t = " << info.time << " s)\n";
+      for (const auto& skipped : info.skipped)
+        std::cerr << "fracas: warning: skipped the damaged checkpoint " << skipped << "\n";
+      if (!info.skipped.empty()) std::cerr << "fracas: warning: restarting from the older " << info.file << "\n";
+      if (root && !quiet)
+        std::cout << "restarting from " << info.file << " (step " << info.step << ", t = " << info.time << " s)\n";
     } else {
       integrator.initialize();
       initialTotal = integrator.energy().total();
@@ -97,6 +126,7 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
       for (const auto& m : integrator.modules()) m->writeOutput(integrator.currentState(), 0, false);
       writer.writeSnapshot(0, 0.0);
       energyLog.append(0, 0.0, integrator.energy(), initialTotal);
+      peaks.update(0.0, integrator.maxSpeed());
     }
 
     const double dt = integrator.timeStep();
@@ -105,6 +135,9 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     const long energyEvery = stepsPer(settings.output.energyInterval, dt, total);
     const long checkpointEvery = stepsPer(settings.checkpoint.interval, dt, 0);
     constexpr long finiteCheckEvery = 100, signalCheckEvery = 20;
+    // The balance is judged from this step on: a nucleation's sudden stress drop makes the first few steps'
+    // relative error large (0.2 at step 3 of the quick planar scene, 0.015 at step 30) while energies are small.
+    constexpr long balanceWarmUpSteps = 50;
 
     installStopHandlers();  // the app installs them earlier; a host application may not have
     const auto start = Clock::now();
@@ -124,12 +157,29 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
       }
       if (snapshot) writer.writeSnapshot(s, integrator.time());
       for (const auto& m : integrator.modules()) m->writeOutput(integrator.currentState(), s, last);
-      if (s % energyEvery == 0 || last) energyLog.append(s, integrator.time(), integrator.energy(), initialTotal);
+      if (s % energyEvery == 0 || last) {
+        const EnergyLedger energy = integrator.energy();
+        energyLog.append(s, integrator.time(), energy, initialTotal);
+        const double balance = EnergyLog::relativeBalanceError(energy, initialTotal);
+        const bool judged = s >= balanceWarmUpSteps;
+        peaks.update(judged ? balance : 0.0, integrator.maxSpeed());
+        if (judged && !(std::abs(balance) <= settings.run.balanceTolerance)) {
+          std::ostringstream msg;
+          msg << "the energy balance error reached " << balance << " at step " << s << " (t = " << integrator.time()
+              << " s), above 'Balance tolerance' = " << settings.run.balanceTolerance
+              << " in Scene->Run: the run is unstable (time step " << dt << " s, " << dt / scene.stableLimit().dt
+              << " of the stable limit " << scene.stableLimit().dt << " s) or the scene is ill-posed; max speed "
+              << peaks.maxSpeed << " m/s";
+          throw RunError(msg.str());
+        }
+      }
       if (checkpointEvery > 0 && s % checkpointEvery == 0 && !last)
-        writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep);
+        writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep,
+                        scene.record());
       const bool stopNow = options.stopAfterSteps >= 0 && s - firstStep >= options.stopAfterSteps;
       if (!last && (stopNow || (s % signalCheckEvery == 0 && stopRequested(comm)))) {
-        writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep);
+        writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep,
+                        scene.record());
         if (root)
           std::cout << "\ninterrupted at step " << s << " (t = " << integrator.time()
                     << " s); checkpoint written, continue with --restart" << std::endl;
@@ -153,7 +203,7 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     const double balance = EnergyLog::relativeBalanceError(finalEnergy, initialTotal);
     const double maxSpeed = integrator.maxSpeed();
     const long stepsRun = integrator.stepCount() - firstStep;
-    if (root) writeSummary(directory.workPath() + "/summary.json", scene, wall, stepsRun, balance, maxSpeed);
+    if (root) writeSummary(directory.workPath() + "/summary.json", scene, wall, stepsRun, balance, maxSpeed, peaks);
     directory.commit();
     if (root && !quiet) {
       std::cout << std::defaultfloat << std::setprecision(4) << "finished " << stepsRun << " steps in "

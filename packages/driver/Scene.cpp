@@ -6,6 +6,9 @@
 #include "mesh/MeshBroadcast.hpp"
 #include "mesh/MeshBuilder.hpp"
 #include "mesh/Partition.hpp"
+#include "output/Checksum.hpp"
+#include "output/RunDirectory.hpp"
+#include "output/RunOnRoot.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 
@@ -33,6 +36,24 @@ std::vector<int> partition(const MeshData& mesh, const Teuchos::Comm<int>& comm)
   return parts;
 }
 
+std::string meshDigest(const MeshData& mesh) {
+  std::uint64_t hash = fnv1a64(mesh.nodes.data(), mesh.nodes.size() * sizeof(mesh.nodes[0]));
+  hash = fnv1a64(mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]), hash);
+  return "mesh = " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.triangles.size()) +
+         " triangles, " + checksumText(hash);
+}
+
+std::vector<std::string> sceneRecord(const Teuchos::ParameterList& scene, const MeshData& mesh) {
+  std::vector<std::string> record;
+  for (const auto& line : params::flatten(scene, "Scene"))
+    if (line.rfind("Scene->Run->", 0) != 0 && line.rfind("Scene->Checkpoint->", 0) != 0) record.push_back(line);
+  record.push_back(meshDigest(mesh));
+  return record;
+}
+
+// The most steps a run may take: 2^53, where a double stops counting exactly (far beyond any affordable run).
+constexpr double maxSteps = 9007199254740992.0;
+
 }  // namespace
 
 Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RCP<const Teuchos::Comm<int>> comm)
@@ -40,6 +61,7 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
   Teuchos::ParameterList scene = params::readSceneFile(path);
   params::validate(scene, sceneValidParameters(keysOf(modules)), "Scene");
   settings_ = parseSceneSettings(scene);
+  runOnRoot(*comm, [&] { RunDirectory::checkLocation(settings_.output.directory); });
   material_ = parseMaterial(scene.sublist("Material"));
   initialStress_ = parseInitialStress(scene.sublist("Initial Stress"), material_);
 
@@ -59,6 +81,8 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
       physics.push_back(std::move(m));
     }
   }
+  // After the factories validated (and filled in) their sublists.
+  record_ = sceneRecord(scene, meshData);
   integrator_ = std::make_unique<ExplicitIntegrator>(*mesh_, std::move(physics), registry_, material_, initialStress_);
 
   stable_ = integrator_->stableTimeStep();
@@ -73,7 +97,21 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
         << stable_.reason << "); use a smaller step, 0 for automatic, or set 'Force time step' to true";
     throw InputError(msg.str());
   }
-  numSteps_ = static_cast<long>(std::ceil(time.endTime / dt - 1e-9));
+  if (!(std::isfinite(stable_.dt) && stable_.dt > 0.0)) {
+    std::ostringstream msg;
+    msg << "the stable time step is " << stable_.dt << " s (" << stable_.reason
+        << "): check the material (Density, Young's modulus) and the mesh";
+    throw InputError(msg.str());
+  }
+  const double steps = std::ceil(time.endTime / dt - 1e-9);
+  if (!(steps <= maxSteps)) {
+    std::ostringstream msg;
+    msg << "'End time' in Scene->Time = " << time.endTime << " s at a time step of " << dt << " s ("
+        << stable_.reason << ") takes " << steps << " steps, more than the " << maxSteps
+        << " a run may take: shorten End time or coarsen the mesh";
+    throw InputError(msg.str());
+  }
+  numSteps_ = static_cast<long>(steps);
   integrator_->setTimeStep(dt);
 
   for (const auto& name : settings_.output.fields) {
@@ -97,7 +135,8 @@ void Scene::printDerived(std::ostream& out) const {
       << "elements         " << mesh_->numGlobalElements() << "\n"
       << "edge length      " << quality_.minEdge << " .. " << quality_.maxEdge << " m\n"
       << "min altitude     " << quality_.minAltitude << " m\n"
-      << "min quality      " << quality_.minQuality << " (1 = equilateral)\n"
+      << "min quality      " << quality_.minQuality << " (1 = equilateral) at element " << quality_.worstElement
+      << " (" << quality_.worstCentroid[0] << ", " << quality_.worstCentroid[1] << ")\n"
       << "c_p, c_s         " << material_.pWaveSpeed() << ", " << material_.sWaveSpeed() << " m/s\n"
       << "stable dt        " << stable_.dt << " s (" << stable_.reason << ")\n"
       << "time step        " << dt << " s (" << dt / stable_.dt << " of stable)\n"
@@ -109,6 +148,15 @@ void Scene::printDerived(std::ostream& out) const {
   for (const auto& m : integrator_->modules())
     for (const auto& [name, value] : m->derivedQuantities())
       out << std::left << std::setw(17) << name << value << "\n";
+  if (quality_.minQuality < poorQuality) {
+    // The elastic step follows the smallest altitude: the sliver alone multiplies the steps by about this.
+    const double cost = quality_.medianAltitude / quality_.minAltitude;
+    out << "warning: element " << quality_.worstElement << " at (" << quality_.worstCentroid[0] << ", "
+        << quality_.worstCentroid[1] << ") has quality " << quality_.minQuality << " (below " << poorQuality
+        << "): its altitude " << quality_.minAltitude << " m is 1/" << cost << " of the median element's "
+        << quality_.medianAltitude << " m, so it sets the time step and the run takes up to " << cost
+        << " times the steps (" << numSteps_ << ") a mesh without slivers would; remesh or move its nodes\n";
+  }
 }
 
 }  // namespace fracas::driver

@@ -29,6 +29,11 @@ class Scene {
   // The stable step found at set-up (computing it again is collective).
   const TimeStepLimit& stableLimit() const { return stable_; }
 
+  // What a checkpoint records of the scene, so that a restart can refuse another one: every validated parameter
+  // as "Scene->...->name = value" (Scene->Run and Scene->Checkpoint left out: they may change between the parts
+  // of a run) and a digest of the mesh (a mesh file may change under the same name).
+  const std::vector<std::string>& record() const { return record_; }
+
   // The derived quantities printed by --check (rank 0 prints).
   void printDerived(std::ostream& out) const;
 
@@ -43,6 +48,7 @@ class Scene {
   TimeStepLimit stable_;
   long numSteps_ = 0;
   std::vector<std::string> moduleNames_;
+  std::vector<std::string> record_;
   int ranks_ = 1;
 };
 

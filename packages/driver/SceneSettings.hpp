@@ -30,6 +30,7 @@ struct CheckpointSettings {
 struct RunSettings {
   double progressInterval;  // [s] wall clock
   bool quiet;
+  double balanceTolerance;  // a run whose relative energy balance error exceeds this has failed
 };
 
 struct SceneSettings {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace fracas {
 
@@ -41,6 +42,8 @@ MeshQuality checkMesh(const MeshData& mesh) {
   q.nodes = static_cast<long long>(mesh.nodes.size());
   q.minQuality = q.minEdge = q.minAltitude = big;
   long long degenerate = 0, inverted = 0;
+  std::vector<double> altitudes;
+  altitudes.reserve(mesh.triangles.size());
   size_t firstBad = 0;
   bool firstBadInverted = false;
   for (size_t e = 0; e < mesh.triangles.size(); ++e) {
@@ -64,11 +67,23 @@ MeshQuality checkMesh(const MeshData& mesh) {
       continue;
     }
     const double shortest2 = std::min({squares[0], squares[1], squares[2]});
-    q.minQuality = std::min(q.minQuality, 4 * std::sqrt(3.0) * area / (squares[0] + squares[1] + squares[2]));
+    const double quality = 4 * std::sqrt(3.0) * area / (squares[0] + squares[1] + squares[2]);
+    if (quality < q.minQuality) {
+      q.minQuality = quality;
+      q.worstElement = static_cast<long long>(e);
+      q.worstCentroid = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3};
+    }
     q.minEdge = std::min(q.minEdge, std::sqrt(shortest2));
     q.maxEdge = std::max(q.maxEdge, std::sqrt(longest2));
-    q.minAltitude = std::min(q.minAltitude, 2 * area / std::sqrt(longest2));
+    const double altitude = 2 * area / std::sqrt(longest2);
+    q.minAltitude = std::min(q.minAltitude, altitude);
+    altitudes.push_back(altitude);
     q.area += area;
+  }
+  if (!altitudes.empty()) {
+    auto middle = altitudes.begin() + static_cast<long>(altitudes.size() / 2);
+    std::nth_element(altitudes.begin(), middle, altitudes.end());
+    q.medianAltitude = *middle;
   }
   if (degenerate + inverted > 0) {
     std::string msg = "bad mesh: " + elementText(mesh, firstBad) + " is " +

@@ -3,6 +3,8 @@
 // explicit time step follows the smallest altitude, accuracy the edge lengths, robustness the worst shape.
 #include "fracas/MeshData.hpp"
 
+#include <array>
+
 namespace fracas {
 
 struct MeshQuality {
@@ -12,7 +14,14 @@ struct MeshQuality {
   double maxEdge;      // [m]
   double minAltitude;  // [m], the smallest height of any triangle
   double area;         // [m^2], total
+  long long worstElement = -1;             // the element of minQuality
+  std::array<double, 2> worstCentroid{};   // [m], its centroid
+  double medianAltitude = 0.0;             // [m], the median over elements of their smallest height
 };
+
+// Below this quality --check warns: such a sliver sets the explicit step (its altitude is a small fraction of its
+// edges) and the run pays for it in steps.
+inline constexpr double poorQuality = 0.05;
 
 // Throws InputError, naming the first bad element, its node coordinates and how many are bad, if a triangle
 // refers to a missing node, is degenerate (area <= 1e-12 x longest edge^2) or is clockwise; or if there are

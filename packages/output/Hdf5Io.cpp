@@ -1,4 +1,5 @@
 #include "output/Hdf5Io.hpp"
+#include "output/Hdf5Status.hpp"
 
 #include "fracas/Errors.hpp"
 
@@ -16,6 +17,14 @@ herr_t keepDeepestMessage(unsigned, const H5E_error2_t* error, void* data) {
 std::string hdf5Reason() {
   std::string reason;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, keepDeepestMessage, &reason);
+  // A failed system call comes as "file write failed: time = ..., errno = 28, error message = 'No space left on
+  // device', buf = ...": the system's message is what a user needs.
+  const std::string marker = "error message = '";
+  if (const auto start = reason.find(marker); start != std::string::npos) {
+    const auto end = reason.find('\'', start + marker.size());
+    const std::string what = reason.substr(0, reason.find(':'));
+    reason = what + ": " + reason.substr(start + marker.size(), end - start - marker.size());
+  }
   return reason.empty() ? "no reason given" : reason;
 }
 
@@ -229,7 +238,8 @@ void Object::setAttribute(const std::string& name, const std::vector<std::string
   if (!type.ok()) fail("make a string type for attribute '" + name + "' of", path_);
   std::vector<const char*> texts;
   for (const auto& v : values) texts.push_back(v.c_str());
-  writeAttribute(*this, name, type, space, texts.data());
+  const char* none = nullptr;  // HDF5 wants a buffer even for an empty list
+  writeAttribute(*this, name, type, space, texts.empty() ? &none : texts.data());
 }
 
 double Object::doubleAttribute(const std::string& name) const {
@@ -256,6 +266,7 @@ std::vector<std::string> Object::readStrings(const std::string& name) const {
   const hssize_t count = H5Sget_simple_extent_npoints(space);
   if (count < 0) fail("inspect " + what, path_);
   std::vector<std::string> result;
+  if (count == 0) return result;
   if (H5Tis_variable_str(fileType) > 0) {
     Temp memoryType = variableStringType();
     std::vector<char*> texts(static_cast<size_t>(count), nullptr);
@@ -283,6 +294,8 @@ std::string Object::stringAttribute(const std::string& name) const {
 }
 
 std::vector<std::string> Object::stringListAttribute(const std::string& name) const { return readStrings(name); }
+
+long long openObjectCount() { return H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL); }
 
 QuietErrors::QuietErrors() {
   H5Eget_auto2(H5E_DEFAULT, &oldFunction_, &oldData_);

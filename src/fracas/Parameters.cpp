@@ -1,11 +1,15 @@
 #include "fracas/Parameters.hpp"
 
 #include "fracas/Errors.hpp"
+#include "fracas/SceneNumbers.hpp"
 
+#include <Teuchos_FileInputSource.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
-#include <Teuchos_XMLParameterListHelpers.hpp>
+#include <Teuchos_XMLParameterListReader.hpp>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -57,6 +61,23 @@ std::string typeName(const Teuchos::ParameterEntry& e) {
 }
 
 std::string docOf(const Teuchos::ParameterEntry& e) { return e.docString(); }
+
+// The shortest text that reads back as `v`: 1.0000001 stays 1.0000001 (a stream would print 1).
+std::string exactText(double v) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, v);
+  return std::string(text, result.ptr);
+}
+
+// Teuchos' exceptions start with its source file, line and the failed test; the reason is the last line.
+std::string teuchosReason(const std::string& what) {
+  std::stringstream in(what);
+  std::string line, reason;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t") != std::string::npos) reason = line;
+  if (reason.size() > 300) reason = reason.substr(0, 300) + "...";
+  return reason;
+}
 
 }  // namespace
 
@@ -120,12 +141,11 @@ void validate(ParameterList& given, const ParameterList& valid, const std::strin
     if (auto range = Teuchos::rcp_dynamic_cast<const Teuchos::EnhancedNumberValidator<double>>(
             expected->validator())) {
       const double v = Teuchos::getValue<double>(checked);
-      if (!(v >= range->getMin() && v <= range->getMax())) {
-        std::ostringstream msg;
-        msg << "parameter '" << name << "' in " << where << " = " << v << " is out of range [" << range->getMin()
-            << ", " << range->getMax() << "]";
-        throw InputError(msg.str());
-      }
+      if (!std::isfinite(v))
+        throw InputError("parameter '" + name + "' in " + where + " = " + exactText(v) + " is not finite");
+      if (!(v >= range->getMin() && v <= range->getMax()))
+        throw InputError("parameter '" + name + "' in " + where + " = " + exactText(v) + " is out of range [" +
+                         exactText(range->getMin()) + ", " + exactText(range->getMax()) + "]");
     } else if (expected->validator()) {
       try {
         expected->validator()->validate(checked, name, where);
@@ -160,15 +180,46 @@ std::vector<std::string> commaSeparated(const std::string& text) {
   return names;
 }
 
+namespace {
+void appendFlattened(const ParameterList& list, const std::string& where, std::vector<std::string>& lines) {
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    const std::string path = where + "->" + list.name(it);
+    const auto& entry = list.entry(it);
+    if (entry.isList()) {
+      appendFlattened(Teuchos::getValue<ParameterList>(entry), path, lines);
+      continue;
+    }
+    std::ostringstream value;
+    if (entry.getAny(false).type() == typeid(double)) value << exactText(Teuchos::getValue<double>(entry));
+    else value << entry.getAny(false);
+    lines.push_back(path + " = " + value.str());
+  }
+}
+}  // namespace
+
+std::vector<std::string> flatten(const ParameterList& list, const std::string& where) {
+  std::vector<std::string> lines;
+  appendFlattened(list, where, lines);
+  std::sort(lines.begin(), lines.end());
+  return lines;
+}
+
 ParameterList readSceneFile(const std::string& path) {
   std::ifstream probe(path);
   if (!probe) throw InputError("cannot open scene file '" + path + "'");
+  Teuchos::XMLObject xml;
   try {
-    return *Teuchos::getParametersFromXmlFile(path);
+    xml = Teuchos::FileInputSource(path).getObject();
   } catch (const std::exception& e) {
-    std::string why = e.what();
-    if (why.size() > 300) why = why.substr(0, 300) + "...";
-    throw InputError("malformed XML in scene file '" + path + "': " + why);
+    throw InputError("malformed XML in scene file '" + path + "': " + teuchosReason(e.what()));
+  }
+  if (xml.getTag() != "ParameterList")
+    throw InputError("scene file '" + path + "' holds a <" + xml.getTag() + "> element, not a <ParameterList>");
+  checkNumbers(xml, "Scene");
+  try {
+    return Teuchos::XMLParameterListReader().toParameterList(xml);
+  } catch (const std::exception& e) {
+    throw InputError("scene file '" + path + "' is not a valid parameter list: " + teuchosReason(e.what()));
   }
 }
 

@@ -36,6 +36,10 @@ void validate(ParameterList& given, const ParameterList& valid, const std::strin
 // The names of a comma-separated string parameter ("a, b,c" -> {"a", "b", "c"}), blanks trimmed, empty items dropped.
 std::vector<std::string> commaSeparated(const std::string& text);
 
+// One "path->name = value" line per parameter of `list` and its sublists (path starting at `where`), sorted;
+// doubles written exactly. Two lists that hold the same values give the same lines.
+std::vector<std::string> flatten(const ParameterList& list, const std::string& where);
+
 // Reads a scene: a missing file or malformed XML is an InputError that says so.
 ParameterList readSceneFile(const std::string& path);
 

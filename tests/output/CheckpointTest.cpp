@@ -150,7 +150,7 @@ TEST(Checkpoint, NoCheckpointIsAnInputError) {
   EXPECT_THROW(readLatestCheckpoint(dir.path(), fixture.disc, fixture.registry), InputError);
 }
 
-TEST(Checkpoint, AnUnreadableCheckpointIsARunErrorNamingIt) {
+TEST(Checkpoint, AnUnreadableCheckpointIsAnInputErrorNamingIt) {
   FieldFixture fixture(gridMesh(3, 2), worldComm());
   SharedTempDir dir(*worldComm(), "checkpoint-broken");
   const std::string file = dir.path() + "/checkpoint_000000003.h5";
@@ -158,8 +158,96 @@ TEST(Checkpoint, AnUnreadableCheckpointIsARunErrorNamingIt) {
   try {
     readLatestCheckpoint(dir.path(), fixture.disc, fixture.registry);
     ADD_FAILURE() << "a broken checkpoint was read";
-  } catch (const RunError& e) {
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is intact"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+  }
+}
+
+// Flips one bit of the stored values of `dataset` in `file`, behind HDF5's back (as a disk or copy would).
+void flipBitOfDataset(const std::string& file, const std::string& dataset, long long byte) {
+  haddr_t offset = HADDR_UNDEF;
+  {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+    offset = H5Dget_offset(d);
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  ASSERT_NE(offset, HADDR_UNDEF) << dataset << " is not stored contiguously";
+  std::fstream raw(file, std::ios::in | std::ios::out | std::ios::binary);
+  raw.seekg(static_cast<std::streamoff>(offset + byte));
+  char c = 0;
+  raw.get(c);
+  raw.seekp(static_cast<std::streamoff>(offset + byte));
+  raw.put(static_cast<char>(c ^ 0x10));
+}
+
+TEST(Checkpoint, AFlippedBitIsDetectedAndTheNewestIntactCheckpointIsUsed) {
+  FieldFixture fixture(gridMesh(3, 2), worldComm());
+  SharedTempDir dir(*worldComm(), "checkpoint-flip");
+  for (long step : {10, 20}) {
+    fixture.setState(step);
+    writeCheckpoint(dir.path(), fixture.disc, fixture.registry, step, step * 1e-3, 2);
+  }
+  const std::string newest = dir.path() + "/checkpoint_000000020.h5";
+  if (fixture.disc.rank() == 0) flipBitOfDataset(newest, "/fields/velocity", 13);
+  fixture.spoil();
+  const CheckpointInfo info = readLatestCheckpoint(dir.path(), fixture.disc, fixture.registry);
+  EXPECT_EQ(info.step, 10);
+  expectKnownState(fixture, 10);
+  if (fixture.disc.rank() == 0) {
+    ASSERT_EQ(info.skipped.size(), 1u);
+    EXPECT_NE(info.skipped[0].find(newest), std::string::npos) << info.skipped[0];
+    EXPECT_NE(info.skipped[0].find("'velocity' do not match their checksum"), std::string::npos) << info.skipped[0];
+  }
+  // With the older one damaged too, nothing is left to restart from; both are named.
+  if (fixture.disc.rank() == 0) flipBitOfDataset(dir.path() + "/checkpoint_000000010.h5", "/fields/damage", 0);
+  try {
+    readLatestCheckpoint(dir.path(), fixture.disc, fixture.registry);
+    ADD_FAILURE() << "a damaged checkpoint was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint_000000010.h5: the values of 'damage'"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("checkpoint_000000020.h5"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Checkpoint, ADamagedHeaderIsDetected) {
+  FieldFixture fixture(gridMesh(3, 2), worldComm());
+  SharedTempDir dir(*worldComm(), "checkpoint-header");
+  writeCheckpoint(dir.path(), fixture.disc, fixture.registry, 5, 0.5, 2, {"Scene->Time->End time = 7"});
+  if (fixture.disc.rank() == 0) {  // the time attribute rewritten as if one bit had flipped
+    const hid_t f = H5Fopen((dir.path() + "/checkpoint_000000005.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t a = H5Aopen(f, "time", H5P_DEFAULT);
+    const double other = 0.5000000000000001;
+    H5Awrite(a, H5T_NATIVE_DOUBLE, &other);
+    H5Aclose(a);
+    H5Fclose(f);
+  }
+  try {
+    readLatestCheckpoint(dir.path(), fixture.disc, fixture.registry, {"Scene->Time->End time = 7"});
+    ADD_FAILURE() << "a damaged header was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not match its checksum"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Checkpoint, ARestartWithAnotherSceneIsRefusedNamingWhatChanged) {
+  FieldFixture fixture(gridMesh(3, 2), worldComm());
+  SharedTempDir dir(*worldComm(), "checkpoint-scene");
+  const std::vector<std::string> written = {"Scene->Time->End time = 7", "Scene->Time->Safety factor = 0.7",
+                                            "mesh = 12 nodes"};
+  writeCheckpoint(dir.path(), fixture.disc, fixture.registry, 5, 0.5, 2, written);
+  EXPECT_EQ(readLatestCheckpoint(dir.path(), fixture.disc, fixture.registry, written).step, 5);
+  try {
+    readLatestCheckpoint(dir.path(), fixture.disc, fixture.registry,
+                         {"Scene->Time->End time = 7", "Scene->Time->Safety factor = 0.5", "mesh = 12 nodes"});
+    ADD_FAILURE() << "a changed scene was accepted";
+  } catch (const InputError& e) {
+    const std::string why = e.what();
+    EXPECT_NE(why.find("Scene->Time->Safety factor = 0.5 (the checkpoint's run had 0.7)"), std::string::npos) << why;
+    EXPECT_EQ(why.find("End time"), std::string::npos) << why;  // only what differs is named
   }
 }
 

@@ -2,6 +2,7 @@
 #include "OutputFixture.hpp"
 
 #include "fracas/Errors.hpp"
+#include "output/ResultStamp.hpp"
 #include "output/RunDirectory.hpp"
 
 #include <gtest/gtest.h>
@@ -34,6 +35,7 @@ TEST(RunDirectory, FreshRunWorksBesideTheResultsInANewDirectory) {
   const std::string out = dir.path() + "/out";
   if (worldComm()->getRank() == 0) {
     fs::create_directories(out + ".running/checkpoints");
+    stampAsFracasResult(out + ".running");
     writeText(out + ".running/stale.txt", "from an older run");
   }
   RunDirectory run(out, RunDirectory::Mode::Fresh, *worldComm());
@@ -73,6 +75,7 @@ TEST(RunDirectory, AFailedRunLeavesTheEarlierResultsIntact) {
   completedRun(out, "first");
   if (worldComm()->getRank() == 0) {  // an older failure, to be replaced
     fs::create_directories(out + ".failed");
+    stampAsFracasResult(out + ".failed");
     writeText(out + ".failed/older.txt", "older failure");
   }
   {
@@ -129,6 +132,79 @@ TEST(RunDirectory, AnOutputPathThatIsAFileIsAnInputError) {
   SharedTempDir dir(*worldComm(), "rundir-file");
   if (worldComm()->getRank() == 0) writeText(dir.path() + "/out", "not a directory");
   EXPECT_THROW(RunDirectory(dir.path() + "/out", RunDirectory::Mode::Fresh, *worldComm()), InputError);
+}
+
+// What `work` throws as InputError ("" if nothing).
+template <class Work>
+std::string inputErrorOf(Work work) {
+  try {
+    work();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunDirectory, ADirectoryThatFracasDidNotWriteIsRefusedAndKept) {
+  SharedTempDir dir(*worldComm(), "rundir-foreign");
+  const std::string out = dir.path() + "/userdata";
+  for (const std::string sibling : {"", ".running", ".failed", ".old"}) {
+    if (worldComm()->getRank() == 0) {
+      fs::create_directories(out + sibling);
+      writeText(out + sibling + "/thesis.txt", "years of work");
+    }
+    const std::string why = inputErrorOf([&] { RunDirectory run(out, RunDirectory::Mode::Fresh, *worldComm()); });
+    EXPECT_NE(why.find(out + sibling + " is a directory that Fracas did not write"), std::string::npos) << why;
+    const std::string check = inputErrorOf([&] { RunDirectory::checkLocation(out); });
+    EXPECT_EQ(check, why);
+    worldComm()->barrier();  // every rank has looked before rank 0 clears the way for the next case
+    if (worldComm()->getRank() == 0) {
+      EXPECT_EQ(readText(out + sibling + "/thesis.txt"), "years of work");
+      fs::remove_all(out + sibling);
+    }
+  }
+}
+
+TEST(RunDirectory, AFileOrSymbolicLinkInTheWayIsRefusedAndKept) {
+  SharedTempDir dir(*worldComm(), "rundir-link");
+  const std::string out = dir.path() + "/out", target = dir.path() + "/elsewhere";
+  completedRun(target, "someone else's");
+  if (worldComm()->getRank() == 0) fs::create_directory_symlink(target, out);
+  const std::string why = inputErrorOf([&] { RunDirectory run(out, RunDirectory::Mode::Fresh, *worldComm()); });
+  EXPECT_NE(why.find("is a symbolic link"), std::string::npos) << why;
+  if (worldComm()->getRank() == 0) EXPECT_EQ(readText(target + "/result.txt"), "someone else's");
+}
+
+TEST(RunDirectory, APathThatNamesNoDirectoryOfItsOwnIsRefused) {
+  for (const std::string path : {"", ".", "..", "/", "results/..", "results/.", "./"})
+    EXPECT_NE(inputErrorOf([&] { RunDirectory::checkLocation(path); }).find("names no directory of its own"),
+              std::string::npos)
+        << "'" << path << "'";
+}
+
+TEST(RunDirectory, ASecondRunOfTheSameOutputIsRefusedWhileTheFirstRuns) {
+  SharedTempDir dir(*worldComm(), "rundir-lock");
+  const std::string out = dir.path() + "/out";
+  RunDirectory first(out, RunDirectory::Mode::Fresh, *worldComm());
+  if (worldComm()->getRank() == 0) writeText(first.workPath() + "/fields.h5", "being written");
+  const std::string why = inputErrorOf([&] { RunDirectory second(out, RunDirectory::Mode::Fresh, *worldComm()); });
+  EXPECT_NE(why.find("another fracas run is writing to " + out + ".running"), std::string::npos) << why;
+  if (worldComm()->getRank() == 0) EXPECT_EQ(readText(first.workPath() + "/fields.h5"), "being written");
+  first.commit();
+  completedRun(out, "after the first");  // the lock is gone with the first run's directory object
+}
+
+TEST(RunDirectory, EveryDirectoryItLeavesCarriesTheStamp) {
+  SharedTempDir dir(*worldComm(), "rundir-stamp");
+  const std::string out = dir.path() + "/out";
+  completedRun(out, "first");
+  {
+    RunDirectory run(out, RunDirectory::Mode::Fresh, *worldComm());
+    run.fail();
+  }
+  { RunDirectory interrupted(out, RunDirectory::Mode::Fresh, *worldComm()); }
+  if (worldComm()->getRank() == 0)
+    for (const std::string sibling : {"", ".failed", ".running"}) EXPECT_TRUE(isFracasResult(out + sibling)) << sibling;
 }
 
 }  // namespace

@@ -66,11 +66,15 @@ class PlanarRuptures(harness.WorkDirTest):
             plus, minus = rupture_time_at(fault, distance), rupture_time_at(fault, -distance)
             self.assertGreater(plus, 0.0, f"no rupture at +{distance} m")
             self.assertLessEqual(abs(plus - minus), fault["interval"], f"asymmetric at {distance / R0} R0")
+        speeds = []
         for start, end in ((3 * R0, 6 * R0), (6 * R0, 10 * R0)):
             v, error = velocity(fault, start, end)
             print(f"v_r between {start / R0:.0f} and {end / R0:.0f} R0: {v:.0f} +- {error:.0f} m/s")
             self.assertLess(v - error, CR, "faster than c_R before any transition")
-            self.assertGreater(v, 0.5 * CS)
+            # A sub-Rayleigh rupture this far from the patch runs close to its limit c_R (measured 0.88 and 0.94).
+            self.assertGreater(v + error, 0.8 * CR)
+            speeds.append(v)
+        self.assertGreater(speeds[1], speeds[0], "the rupture should still accelerate towards c_R")
         self.assertLess(abs(summary["energy_balance_relative_error"]), 0.01)
         # The energy budget's friction entry is the integral of traction times slip rate.
         print(f"friction work: ledger {summary['fault friction']:.4e}, from the time series "

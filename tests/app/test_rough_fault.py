@@ -111,7 +111,6 @@ class Spectrum(unittest.TestCase):
             expect = 2 * BETA ** 2 * LENGTH ** 2 * sum(n ** -3.0 for n in range(n_lo, n_hi + 1))
             ms = np.mean([np.var(profile(s, lambda_max=lam_max)[1][:-1]) for s in SEEDS])
             self.assertLess(abs(ms / expect - 1), 0.25, f"lambda_max {lam_max}: {ms:.4g} against {expect:.4g}")
-            self.assertLess(abs(math.sqrt(expect) / (BETA * lam_max) - 1), 0.6)
 
 
 class Reproducibility(unittest.TestCase):

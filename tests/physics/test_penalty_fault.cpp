@@ -213,8 +213,9 @@ TEST(PenaltyFault, QuickPlanarRuptureTimesMatchSplitNodes) {
         if (all[5 * i] != 0.0) low = std::min(low, all[5 * i + 3]), high = std::max(high, all[5 * i + 3]);
       if (isRoot()) {
         std::cout << "penalty normal traction at the end " << low / 1e6 << " .. " << high / 1e6 << " MPa\n";
-        EXPECT_LT(high, -25e6);
-        EXPECT_GT(low, -45e6);
+        // Within 5 % of sigma_n at every paired node (measured -33.95 .. -32.77 MPa).
+        EXPECT_LT(high, -0.95 * 33.32e6);
+        EXPECT_GT(low, -1.05 * 33.32e6);
       }
     }
   }

@@ -72,7 +72,13 @@ int main(int argc, char** argv) {
     } else if (arg == "--quiet") {
       options.quiet = true;
     } else if (arg == "--stop-after" && i + 1 < argc) {
-      options.stopAfterSteps = std::stol(argv[++i]);
+      char* end = nullptr;
+      const char* count = argv[++i];
+      options.stopAfterSteps = std::strtol(count, &end, 10);
+      if (end == count || *end != '\0' || options.stopAfterSteps < 0) {
+        if (root) std::cerr << "fracas: --stop-after needs a number of steps >= 0, not '" << count << "'\n";
+        return 1;
+      }
     } else if (arg.rfind("--", 0) == 0 || !scenePath.empty()) {
       if (root) std::cerr << "fracas: unknown argument '" << arg << "'\n" << usage;
       return 1;

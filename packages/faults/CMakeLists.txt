@@ -1,2 +1,2 @@
-target_sources(fracas PRIVATE RuptureScales.cpp FaultParameters.cpp FaultNodes.cpp FaultRecorder.cpp FaultModule.cpp
+target_sources(fracas PRIVATE RuptureScales.cpp FaultParameters.cpp FaultNodes.cpp NucleationWeights.cpp FaultRecorder.cpp FaultModule.cpp
                               SplitNodeFault.cpp PenaltyFault.cpp InterfaceFault.cpp FaultFactory.cpp)

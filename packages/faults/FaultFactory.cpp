@@ -1,6 +1,7 @@
 #include "faults/FaultFactory.hpp"
 
 #include "faults/FaultNodes.hpp"
+#include "faults/NucleationWeights.hpp"
 #include "faults/FaultParameters.hpp"
 #include "faults/InterfaceFault.hpp"
 #include "faults/PenaltyFault.hpp"
@@ -56,38 +57,24 @@ SplitLine splitLineOf(const MeshData& mesh, const std::string& name) {
 std::vector<double> peakFriction(const FaultSpec& spec, const std::vector<FaultNode>& nodes,
                                  const InitialStress& stress, const std::string& where) {
   std::vector<double> fs(nodes.size(), spec.staticFriction);
-  double center = 0.0;
   const NucleationPatch& patch = spec.nucleation;
+  std::vector<double> weights(nodes.size(), 0.0);
   if (patch.enabled) {
-    size_t nearest = 0;
-    for (size_t k = 0; k < nodes.size(); ++k)
-      if (std::hypot(nodes[k].position[0] - patch.centerX, nodes[k].position[1] - patch.centerY) <
-          std::hypot(nodes[nearest].position[0] - patch.centerX, nodes[nearest].position[1] - patch.centerY))
-        nearest = k;
-    center = nodes[nearest].along;
-    const double distance =
-        std::hypot(nodes[nearest].position[0] - patch.centerX, nodes[nearest].position[1] - patch.centerY);
+    const PointOnFault centre = projectOnFault(nodes, patch.centerX, patch.centerY);
     const double first = nodes.front().along - nodes.front().length, last = nodes.back().along + nodes.back().length;
-    if (distance > 0.5 * patch.length || center - 0.5 * patch.length < first || center + 0.5 * patch.length > last)
+    if (centre.distance > 0.5 * patch.length || centre.along - 0.5 * patch.length < first ||
+        centre.along + 0.5 * patch.length > last)
       throw InputError("the nucleation patch of " + where + " (centre (" + std::to_string(patch.centerX) + ", " +
                        std::to_string(patch.centerY) + "), length " + std::to_string(patch.length) +
                        " m) does not lie on the fault");
+    weights = nucleationWeights(nodes, patch, centre.along);
   }
   for (size_t k = 0; k < nodes.size(); ++k) {
     const auto [tau0, sigmaN] = resolved(stress, nodes[k]);
     if (!(sigmaN < 0.0))
       throw InputError(where + " is not in compression at " + at(nodes[k]) + ": sigma_n = " + number(sigmaN, "Pa"));
     const double ratio = std::abs(tau0) / -sigmaN;
-    double weight = 0.0;
-    if (patch.enabled) {
-      const double r = std::abs(nodes[k].along - center), half = 0.5 * patch.length;
-      if (!patch.tapered) {
-        weight = r <= half * (1.0 + 1e-9) ? 1.0 : 0.0;
-      } else {
-        const double w = patch.taperWidth, inner = half - 0.5 * w;
-        weight = r <= inner ? 1.0 : (r >= inner + w ? 0.0 : 0.5 * (1.0 + std::cos(M_PI * (r - inner) / w)));
-      }
-    }
+    const double weight = weights[k];
     if (weight > 0.0) {
       // Automatic: a tenth of the dynamic stress drop below tau0, enough to nucleate promptly.
       const double nucleation =

@@ -41,8 +41,10 @@ Teuchos::ParameterList nucleationValidParameters() {
                     "f_s inside the patch, below tau0 / sigma_n; 0 picks f_d + 0.9 (tau0 / sigma_n - f_d) at each node, a tenth "
                     "of the dynamic stress drop below tau0.", 0.0);
   params::addString(valid, "Shape", "tapered",
-                    "abrupt: the paper's step at the patch edges (mesh-dependent effective length unless nodes sit "
-                    "at the edges); tapered: a cosine ramp of Taper width centred on each edge.",
+                    "abrupt: the paper's step at the patch edges; tapered: a cosine ramp of Taper width centred on "
+                    "each edge. Each fault node is weakened by the share of its tributary length inside the patch "
+                    "(abrupt) or by the ramp averaged over it (tapered), so the patch acts with exactly Length on "
+                    "any mesh.",
                     {"abrupt", "tapered"});
   params::addDouble(valid, "Taper width", 0.0, "m", "Width of the ramp (tapered); 0: a tenth of Length.", 0.0);
   return valid;

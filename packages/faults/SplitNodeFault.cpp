@@ -37,7 +37,8 @@ void SplitNodeFault::setup(const SetupContext& context) {
     }
   Kokkos::deep_copy(normal_, nh);
   Kokkos::deep_copy(tangent_, th);
-  for (auto* view : {&slipPath_, &lastSlip_, &tractionN_, &tractionT_, &work_}) *view = RealView("fault state", n);
+  for (auto* view : {&slipPath_, &lastSlip_, &tractionN_, &tractionT_, &work_, &lastRate_})
+    *view = RealView("fault state", n);
   ruptureTime_ = RealView("fault rupture time", n);
   Kokkos::deep_copy(ruptureTime_, -1.0);
   registerState(context.registry);
@@ -70,6 +71,7 @@ void SplitNodeFault::registerState(StateRegistry& registry) {
   field("last slip", lastSlip_);
   field("rupture time", ruptureTime_);
   field("friction work", work_);
+  field("last slip rate", lastRate_);
 }
 
 void SplitNodeFault::addCouplingForces(const StepState& state, NodalView force,
@@ -128,6 +130,7 @@ void SplitNodeFault::accumulate(const StepState& state) {
   const auto length = length_;
   const auto normal = normal_, tangent = tangent_;
   const auto tractionN = tractionN_, tractionT = tractionT_, rupture = ruptureTime_, work = work_;
+  const auto lastRate = lastRate_;
   const auto v = state.velocityOwned;
   const double dt = state.dt, time = state.time, threshold = spec_.ruptureThreshold;
   Kokkos::parallel_for(
@@ -135,7 +138,11 @@ void SplitNodeFault::accumulate(const StepState& state) {
         const double dv0 = v(plus(k), 0) - v(minus(k), 0), dv1 = v(plus(k), 1) - v(minus(k), 1);
         const double rateN = dv0 * normal(k, 0) + dv1 * normal(k, 1);
         const double rateT = dv0 * tangent(k, 0) + dv1 * tangent(k, 1);
-        if (rupture(k) < 0.0 && Kokkos::Experimental::fabs(rateT) > threshold) rupture(k) = time;
+        // The rupture time is where the slip rate crosses the threshold, interpolated linearly within the step
+        // (a step is 10 ms on the quick scenes, coarser than the differences worth measuring).
+        const double rate = Kokkos::Experimental::fabs(rateT), before = lastRate(k);
+        if (rupture(k) < 0.0 && rate > threshold) rupture(k) = time - dt * (rate - threshold) / (rate - before);
+        lastRate(k) = rate;
         // The fault tractions do work a tau . dv on the two sides: friction takes it out.
         work(k) -= dt * length(k) * (tractionN(k) * rateN + tractionT(k) * rateT);
       });

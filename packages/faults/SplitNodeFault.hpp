@@ -31,6 +31,7 @@ class SplitNodeFault : public FaultModule {
   Kokkos::View<double*, MemSpace> length_, fs_;
   Kokkos::View<double* [2], MemSpace> normal_, tangent_;
   Kokkos::View<double*, MemSpace> slipPath_, lastSlip_, tractionN_, tractionT_, ruptureTime_, work_;
+  Kokkos::View<double*, MemSpace> lastRate_;  // |slip rate| at the previous step, to place the rupture time in it
 };
 
 }  // namespace fracas::faults

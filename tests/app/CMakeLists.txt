@@ -1,6 +1,6 @@
 # Tests of the fracas executable: input errors, rank-count independence, checkpoint/restart.
 set(python /usr/bin/python3)
-foreach(name input_errors hostile_scenes stability ranks restart planar_ruptures damage_ruptures depth_series complex_faults)
+foreach(name input_errors hostile_scenes stability nucleation_patch ranks restart planar_ruptures damage_ruptures depth_series complex_faults)
   add_test(NAME app_${name}
            COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py --fracas $<TARGET_FILE:fracas_app>
                    --mpirun ${FRACAS_MPIEXEC})
@@ -17,6 +17,7 @@ add_test(NAME docs_input_current
          COMMAND sh -c "$<TARGET_FILE:fracas_app> --print-parameters | diff -u ${PROJECT_SOURCE_DIR}/docs/input.md -")
 set_tests_properties(docs_input_current PROPERTIES LABELS "app;docs")
 set_tests_properties(app_planar_ruptures PROPERTIES LABELS "app;physics;faults")
+set_tests_properties(app_nucleation_patch PROPERTIES LABELS "app;physics;faults")
 
 # The rupture-velocity analysis against synthetic rupture times with known answers (no fracas run).
 add_test(NAME rupture_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rupture_analysis.py)

@@ -218,6 +218,10 @@ class CommandLine(harness.WorkDirTest):
         self.assertRegex(harness.run_fracas(["--version"], cwd=self.work, check=True).stdout, r"fracas \d+\.\d+")
         self.assertEqual(harness.run_fracas([], cwd=self.work).returncode, 1)
         self.assertEqual(harness.run_fracas(["--frobnicate", "x.xml"], cwd=self.work).returncode, 1)
+        for count in ("abc", "-3", "12x"):
+            result = harness.run_fracas(["--stop-after", count, "x.xml"], cwd=self.work)
+            self.assertEqual(result.returncode, 1, result.stderr)
+            self.assertIn("--stop-after needs a number of steps", result.stderr)
 
     def test_check_prints_the_derived_quantities_and_writes_nothing(self):
         path = harness.write_scene(self.work, "s.xml", harness.scene_text("features.xml"))

@@ -1,2 +1,4 @@
 fracas_add_test(NAME test_discretization SOURCES test_discretization.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
                 LABELS unit RANKS 1 2)
+fracas_add_test(NAME test_nucleation_weights SOURCES test_nucleation_weights.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+                LABELS unit faults)

@@ -58,16 +58,18 @@ TEST(Faults, PrestressedFaultWithoutNucleationStaysAtRest) {
 }
 
 TEST(Faults, StaticCrackSlipMatchesTheElasticSolution) {
-  // A crack of half-length a = 1 km whose friction drops from tau0/sigma_n = 0.4 to 0.36 (dtau = 2 MPa under
-  // sigma_n = 50 MPa), locked elsewhere, in a 16 km square with fixed sides. Heavy mass damping makes the
-  // relaxation quasi-static: with light damping the dynamic overshoot of slip would be frozen in by friction.
-  const double a = 1000.0, sigmaN = 50e6, tau0 = 20e6, dtau = 2e6;
+  // A crack of half-length a = 1012.5 m whose friction drops from tau0/sigma_n = 0.4 to 0.36 (dtau = 2 MPa under
+  // sigma_n = 50 MPa), locked elsewhere, in a 16 km square with fixed sides. The patch reaches half a segment
+  // (ds = 25 m) beyond the nodes at +-1000 m, so those nodes slip with their whole tributary length and the locked
+  // ones start at +-1025 m. Heavy mass damping makes the relaxation quasi-static: with light damping the dynamic
+  // overshoot of slip would be frozen in by friction.
+  const double a = 1012.5, sigmaN = 50e6, tau0 = 20e6, dtau = 2e6;
   const double fd = (tau0 - dtau) / sigmaN;
   const std::string fault =
       "<Parameter name=\"Static friction\" type=\"double\" value=\"10\"/>"
       "<Parameter name=\"Dynamic friction\" type=\"double\" value=\"" + std::to_string(fd) + "\"/>"
       "<Parameter name=\"Dc\" type=\"double\" value=\"1e-6\"/>"
-      "<ParameterList name=\"Nucleation\"><Parameter name=\"Length\" type=\"double\" value=\"2000\"/>"
+      "<ParameterList name=\"Nucleation\"><Parameter name=\"Length\" type=\"double\" value=\"2025\"/>"
       "<Parameter name=\"Shape\" type=\"string\" value=\"abrupt\"/>"
       "<Parameter name=\"Peak friction\" type=\"double\" value=\"" + std::to_string(fd) + "\"/></ParameterList>";
   std::string fixed = "<ParameterList name=\"Boundaries\">";

@@ -24,9 +24,9 @@ std::string InterfaceFault::springBoundReason() const {
 
 void InterfaceFault::addEnergy(const StepState& state, EnergyLedger& ledger) const {
   // No cohesion: what the springs do not store is friction (the normal contact is elastic; its trapezoid-rule
-  // residue is counted with it).
+  // residue is counted with it, as the other fault methods do).
   const interfaces::InterfaceEnergy e = interfaces_.energy(state);
-  ledger.add("fault friction", EnergyKind::Dissipated, e.friction + e.tensile + e.shear);
+  ledger.add("fault friction", EnergyKind::Dissipated, e.friction + e.tensile + e.shear + e.residual);
   ledger.add("fault penalty springs", EnergyKind::Stored, e.stored);
 }
 

@@ -14,13 +14,20 @@ Teuchos::ParameterList damageValidParameters() {
   params::addDouble(valid, "Cohesion", 0.0, "Pa",
                     "Peak shear cohesion C_II^p; 0: derived from Closeness to failure and the initial stress.", 0.0);
   params::addDouble(valid, "Closeness to failure", 0.45, "-",
-                    "d_MC, used when Cohesion is 0 (PHYSICS-NOTES section 2).", 0.0, 1.0);
+                    "d_MC, used when Cohesion is 0 (docs/physics.md).", 0.0, 1.0);
   params::addDouble(valid, "Tensile softening", 0.0, "m",
-                    "delta_I^{c,c} - delta_I^{c,e}; 0: 2 G_IC / C_I^p from Tensile fracture energy.", 0.0);
+                    "The paper's delta_I^{c,c} - delta_I^{c,e}, i.e. G_IC = C_I^p w / 2; 0: Tensile fracture energy.",
+                    0.0);
   params::addDouble(valid, "Shear softening", 0.0, "m",
-                    "delta_II^{c,c} - delta_II^{c,e}; 0: 2 G_IIC / C_II^p from Shear fracture energy.", 0.0);
-  params::addDouble(valid, "Tensile fracture energy", 700.0, "J/m^2", "G_IC, used when Tensile softening is 0.", 0.0);
-  params::addDouble(valid, "Shear fracture energy", 5000.0, "J/m^2", "G_IIC, used when Shear softening is 0.", 0.0);
+                    "The paper's delta_II^{c,c} - delta_II^{c,e}, i.e. G_IIC = C_II^p w / 2; 0: Shear fracture "
+                    "energy.",
+                    0.0);
+  params::addDouble(valid, "Tensile fracture energy", 700.0, "J/m^2",
+                    "G_IC, what breaking an interface in pure opening dissipates (elastic branch included), used "
+                    "when Tensile softening is 0.",
+                    0.0);
+  params::addDouble(valid, "Shear fracture energy", 5000.0, "J/m^2",
+                    "G_IIC, the same in pure slip, used when Shear softening is 0.", 0.0);
   params::addDouble(valid, "Penalty factor", 1000.0, "-", "p^c = factor x Young's modulus.", 0.0);
   params::addDouble(valid, "Static friction", 0.6, "-", "Off-fault f_s.", 0.0);
   params::addDouble(valid, "Dynamic friction", 0.2, "-", "Off-fault f_d (below f_s).", 0.0);
@@ -61,16 +68,17 @@ DamageParameters parseDamageParameters(Teuchos::ParameterList& list, const std::
       throw InputError(msg.str());
     }
   }
-  auto softening = [&](const char* length, const char* energy, double strength) {
+  auto fractureEnergy = [&](const char* length, const char* energy, double strength) {
     const double w = given(length);
-    if (w > 0.0) return w;
+    if (w > 0.0) return 0.5 * strength * w;
     const double g = given(energy);
     if (!(g > 0.0)) throw InputError("'" + std::string(energy) + "' in " + where + " must be positive when '" +
                                      length + "' is 0");
-    return 2.0 * g / strength;
+    return g;
   };
-  p.cohesion.tensileSoftening = softening("Tensile softening", "Tensile fracture energy", p.cohesion.tensileStrength);
-  p.cohesion.shearSoftening = softening("Shear softening", "Shear fracture energy", p.cohesion.cohesion);
+  p.cohesion.tensileFractureEnergy =
+      fractureEnergy("Tensile softening", "Tensile fracture energy", p.cohesion.tensileStrength);
+  p.cohesion.shearFractureEnergy = fractureEnergy("Shear softening", "Shear fracture energy", p.cohesion.cohesion);
   const double factor = given("Penalty factor");
   if (!(factor > 0.0)) throw InputError("'Penalty factor' in " + where + " must be positive");
   p.cohesion.penalty = factor * material.youngsModulus;

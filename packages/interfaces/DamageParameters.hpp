@@ -1,9 +1,10 @@
 #pragma once
-// The cohesive and frictional parameters of a damage zone, as the paper gives them (PHYSICS-NOTES sections
+// The cohesive and frictional parameters of a damage zone, as the paper gives them (docs/physics.md, sections
 // 2-3): C_I^p directly; C_II^p directly or from the closeness to failure d_MC and the initial stress,
 //   C_II^p = (sigma_2 - sigma_1 + d_MC (sigma_1 + sigma_2) sin phi) / (2 d_MC cos phi), phi = atan(f_s)
-// (signed, tension-positive principal stresses, sigma_1 the most compressive); the softening lengths directly or
-// from the fracture energies, w_i = 2 G_iC / C_i^p; the penalty p^c = factor x E; off-fault friction f_s, f_d, D_c.
+// (signed, tension-positive principal stresses, sigma_1 the most compressive); the fracture energies directly or
+// from the paper's softening lengths, G_iC = C_i^p w_i / 2 (the law sets its softening per h from G_iC,
+// CohesiveLaw.hpp); the penalty p^c = factor x E; off-fault friction f_s, f_d, D_c.
 #include "fracas/Material.hpp"
 #include "interfaces/CohesiveLaw.hpp"
 

@@ -111,18 +111,28 @@ class DamageZoneFactory : public ModuleFactory {
     std::sort(lengths.begin(), lengths.end());
     const double h = lengths.empty() ? 0.0 : lengths[lengths.size() / 2];
     const auto& c = p.cohesion;
+    const CohesiveMode I = tensileMode(c, h), II = shearMode(c, h);
     std::vector<std::pair<std::string, std::string>> derived = {
         {"damage zone", std::to_string(inputs.size()) + " cohesive interfaces, median h " + number(h, "m")},
         {"  C_I^p, C_II^p", number(c.tensileStrength / 1e6, "MPa") + ", " + number(c.cohesion / 1e6, "MPa")},
-        {"  w_I, w_II", number(c.tensileSoftening * 1e3, "mm") + ", " + number(c.shearSoftening * 1e3, "mm") +
-                            " (G_IC " + number(0.5 * c.tensileStrength * c.tensileSoftening, "J/m^2") + ", G_IIC " +
-                            number(0.5 * c.cohesion * c.shearSoftening, "J/m^2") + ")"},
+        {"  G_IC, G_IIC", number(c.tensileFractureEnergy, "J/m^2") + ", " + number(c.shearFractureEnergy, "J/m^2")},
         {"  p^c", number(c.penalty / 1e9, "GPa") + " (" + number(c.penalty / context.material.youngsModulus, "E") +
-                      "), delta^{c,e} at median h: " + number(2.0 * h * c.tensileStrength / c.penalty * 1e3, "mm") +
-                      " (I), " + number(2.0 * h * c.cohesion / c.penalty * 1e3, "mm") + " (II)"},
+                      "), delta^{c,e} at median h: " + number(I.elastic * 1e3, "mm") + " (I), " +
+                      number(II.elastic * 1e3, "mm") + " (II)"},
+        {"  w_I, w_II", number(I.softening * 1e3, "mm") + ", " + number(II.softening * 1e3, "mm") +
+                            " at median h (2 G / C^p - 4/3 delta^{c,e}: the elastic branch is part of G)"},
         {"  p^f", number(pfMin / 1e9, "GPa") + " .. " + number(pfMax / 1e9, "GPa") + " (tau_p / (2 C_II^p) p^c)"},
         {"  f_s, f_d, D_c", number(p.friction.staticFriction, "") + ", " + number(p.friction.dynamicFriction, "") +
                                 ", " + number(p.friction.criticalSlip, "m")}};
+    // Where the elastic branch alone stores more than G (h > 3 G p^c / (4 C^2)) the law breaks at the peak and
+    // dissipates that branch, more than G: say so (the very high cohesion of "no damage" does, harmlessly).
+    const double hMax = lengths.empty() ? 0.0 : lengths.back();
+    auto brittleFrom = [&](double strength, double g) { return 0.75 * g * c.penalty / (strength * strength); };
+    const double hI = brittleFrom(c.tensileStrength, c.tensileFractureEnergy);
+    const double hII = brittleFrom(c.cohesion, c.shearFractureEnergy);
+    if (hMax > std::min(hI, hII))
+      derived.push_back({"  brittle", "interfaces longer than " + number(hI, "m") + " (I), " + number(hII, "m") +
+                                          " (II) break at their peak and dissipate 4/3 C^2 h / p^c > G"});
     InterfaceSet set("damage zone", {law}, std::move(inputs), context.mesh);
     std::vector<std::unique_ptr<Module>> modules;
     modules.push_back(std::make_unique<DamageZoneModule>(std::move(set), p, list.get<double>("Trace interval"),

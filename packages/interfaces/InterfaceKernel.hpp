@@ -18,7 +18,8 @@ struct InterfaceLaw {
 // Per end state (the columns of the end state array).
 enum EndField : int {
   kDamage, kDamageType, kStick, kPath, kLastSlip, kLastOpening, kLastNormal, kLastCohesiveShear, kLastFriction,
-  kWorkNormal, kWorkCohesiveShear, kWorkFriction, kSlipRate, kRuptureTime, kNumEndFields
+  kWorkNormal, kWorkCohesiveShear, kWorkFriction, kDissipatedTensile, kDissipatedShear, kDissipatedFriction,
+  kSlipRate, kRuptureTime, kNumEndFields
 };
 // Per interface state: first time an end weakened (D > 0), first time both ends were broken (D = 1).
 enum InterfaceField : int { kWeakeningTime, kBreakTime, kNumInterfaceFields };
@@ -65,7 +66,8 @@ struct Geometry {
 };
 
 // One evaluation of every interface: tractions at both ends into the slots, the state (damage, friction, work,
-// rupture and break times) advanced.
+// dissipation, rupture and break times) advanced. Work is the trapezoidal rule of each end's tractions;
+// dissipation is the law's own (cohesion psi0 dD, friction mu p d path), so quadrature errors stay out of it.
 template <class MemSpace, class DisplacementView>
 struct InterfaceForceKernel {
   Geometry<MemSpace, DisplacementView> geo;
@@ -91,12 +93,22 @@ struct InterfaceForceKernel {
       CohesiveState cs{s(q, kDamage), s(q, kDamageType)};
       const bool released = geo.handedOver(i, k, !L.cohesive || cs.damage >= 1.0, handover(i, k));
       CohesiveTraction c{0.0, 0.0};
-      if (L.cohesive && !released) c = cohesiveTraction(L.cohesion, h, opening, slip, cs);
+      if (L.cohesive && !released) {
+        const double before = cs.damage;
+        c = cohesiveTraction(L.cohesion, h, opening, slip, cs);
+        // The law's own dissipation, psi0 dD: what breaking costs, whatever the quadrature of the work.
+        const CohesiveEnergy d = cohesiveDissipation(L.cohesion, h, s(q, kLastOpening), s(q, kLastSlip), opening,
+                                                     slip, before, cs.damage);
+        s(q, kDissipatedTensile) += w * d.normal;
+        s(q, kDissipatedShear) += w * d.shear;
+      }
       const double p = released ? 0.0 : contactPressure(L.cohesion.penalty, h, opening);
       const FrictionParameters fp{fs(i, k), L.dynamicFriction, L.criticalSlip, pf(i)};
       const double previousSlip = s(q, kLastSlip);
       FrictionState fst{released ? 0.0 : s(q, kStick), s(q, kPath), previousSlip};
       const double friction = released ? 0.0 : frictionTraction(fp, h, slip, p, fst);
+      s(q, kDissipatedFriction) +=
+          w * frictionHeat(fp, s(q, kPath), fst.path, s(q, kLastFriction), friction, released ? 0.0 : p);
       const double sigma = c.normal - p;
       const double dSlip = slip - previousSlip, dOpening = opening - s(q, kLastOpening);
       s(q, kWorkNormal) += w * 0.5 * (s(q, kLastNormal) + sigma) * dOpening;

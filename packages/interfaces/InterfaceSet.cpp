@@ -11,9 +11,6 @@ namespace fracas::interfaces {
 
 namespace {
 
-// Integral of the loading shape 2 s - s^2 from 0 to x (the flat part beyond x = 1 included).
-KOKKOS_INLINE_FUNCTION double shapeIntegral(double x) { return x <= 1.0 ? x * x - x * x * x / 3.0 : x - 1.0 / 3.0; }
-
 // Stored energy of one end (half an edge of length h) on the current, damaged elastic curves [J/m]: normal
 // (contact or cohesive opening), cohesive shear, friction spring.
 struct EndEnergy {
@@ -22,18 +19,13 @@ struct EndEnergy {
 
 KOKKOS_INLINE_FUNCTION EndEnergy endEnergy(const InterfaceLaw& law, double h, double frictionPenalty, double opening,
                                            double slip, double damage, double stick) {
-  const CohesiveParameters& c = law.cohesion;
   const double w = 0.5 * h;
   EndEnergy e{0.0, 0.0, 0.25 * frictionPenalty * stick * stick};
-  if (opening < 0.0) {
-    e.normal = 0.25 * c.penalty * opening * opening;
-  } else if (law.cohesive) {
-    const double elastic = 2.0 * h * c.tensileStrength / c.penalty;
-    e.normal = w * (1.0 - damage) * c.tensileStrength * elastic * shapeIntegral(opening / elastic);
-  }
+  if (opening < 0.0) e.normal = 0.25 * law.cohesion.penalty * opening * opening;
   if (law.cohesive) {
-    const double elastic = 2.0 * h * c.cohesion / c.penalty;
-    e.shear = w * (1.0 - damage) * c.cohesion * elastic * shapeIntegral(Kokkos::Experimental::fabs(slip) / elastic);
+    const CohesiveEnergy c = cohesiveEnergy(law.cohesion, h, opening, slip, damage);
+    if (opening > 0.0) e.normal = w * c.normal;
+    e.shear = w * c.shear;
   }
   return e;
 }
@@ -141,9 +133,9 @@ void InterfaceSet::solveOffsets(const InitialStress& stress, std::vector<std::ar
       opening = sigma * h / c.penalty;
       energyN = 0.25 * c.penalty * opening * opening;
     } else if (law.cohesive && sigma < c.tensileStrength) {
-      const double elastic = 2.0 * h * c.tensileStrength / c.penalty, x = 1.0 - std::sqrt(1.0 - sigma / c.tensileStrength);
-      opening = x * elastic;
-      energyN = 0.5 * h * c.tensileStrength * elastic * shapeIntegral(x);
+      const CohesiveMode mode = tensileMode(c, h);
+      opening = (1.0 - std::sqrt(1.0 - sigma / c.tensileStrength)) * mode.elastic;
+      energyN = 0.5 * h * undamagedEnergy(mode, opening);
     } else {
       throw InputError(where + " is in tension " + std::to_string(sigma / 1e6) +
                        " MPa under the initial stress, beyond what it can carry");
@@ -155,7 +147,7 @@ void InterfaceSet::solveOffsets(const InitialStress& stress, std::vector<std::ar
     if (!law.cohesive) {
       slip = stick = tau * h / pf;  // a nucleation patch starts above its strength: the first step caps it
     } else {
-      const double C = c.cohesion, elastic = 2.0 * h * C / c.penalty;
+      const double C = c.cohesion, elastic = shearMode(c, h).elastic;
       const double spring = pf * elastic / h;  // friction stress per unit x = slip / elastic
       if (!(magnitude < C + strength))
         throw InputError(where + " fails under the initial stress: tau0 = " + std::to_string(magnitude / 1e6) +
@@ -172,7 +164,7 @@ void InterfaceSet::solveOffsets(const InitialStress& stress, std::vector<std::ar
       slip = sign * x * elastic;
       stick = sign * frictionStress * h / pf;
       cohesiveShear = sign * C * cohesiveShape(x);
-      energyS = 0.5 * h * C * elastic * shapeIntegral(x);
+      energyS = 0.5 * h * undamagedEnergy(shearMode(c, h), x * elastic);
     }
     offsets[i] = {opening, slip, stick, cohesiveShear, sigma};
     initialEnergy[i] = {energyN, energyS, 0.25 * pf * stick * stick};
@@ -309,10 +301,10 @@ InterfaceEnergy InterfaceSet::energy(const StepState& state) const {
   const auto e0 = initialEnergy_;
   const auto owned = ownedA_;
   const auto handover = handover_;
-  double stored = 0.0, tensile = 0.0, shear = 0.0, friction = 0.0;
+  double stored = 0.0, tensile = 0.0, shear = 0.0, friction = 0.0, work = 0.0;
   Kokkos::parallel_reduce(
       "fracas::interface_energy", Kokkos::RangePolicy<ExecSpace>(0, n),
-      KOKKOS_LAMBDA(const int i, double& st, double& te, double& sh, double& fr) {
+      KOKKOS_LAMBDA(const int i, double& st, double& te, double& sh, double& fr, double& wk) {
         if (!owned(i)) return;
         double nrm[2], tan[2];
         geo.frame(i, nrm, tan);
@@ -324,16 +316,28 @@ InterfaceEnergy InterfaceSet::energy(const StepState& state) const {
           const bool released = geo.handedOver(i, k, !L.cohesive || s(q, kDamage) >= 1.0, handover(i, k));
           const EndEnergy e =
               released ? EndEnergy{} : endEnergy(L, length(i), pf(i), opening, slip, s(q, kDamage), s(q, kStick));
-          const double dn = e.normal - e0(i, 0), ds = e.shear - e0(i, 1), df = e.friction - e0(i, 2);
-          st += dn + ds + df;
-          te += s(q, kWorkNormal) - dn;
-          sh += s(q, kWorkCohesiveShear) - ds;
-          fr += s(q, kWorkFriction) - df;
+          st += e.normal + e.shear + e.friction - e0(i, 0) - e0(i, 1) - e0(i, 2);
+          te += s(q, kDissipatedTensile);
+          sh += s(q, kDissipatedShear);
+          fr += s(q, kDissipatedFriction);
+          wk += s(q, kWorkNormal) + s(q, kWorkCohesiveShear) + s(q, kWorkFriction);
         }
       },
-      stored, tensile, shear, friction);
-  total = {stored, tensile, shear, friction};
+      stored, tensile, shear, friction, work);
+  // What the work's quadrature put in beyond what the law stores and dissipates.
+  total = {stored, tensile, shear, friction, work - stored - tensile - shear - friction};
   return total;
+}
+
+std::vector<double> InterfaceSet::rootCohesionDissipation() const {
+  const auto s = hostEndState();
+  std::vector<double> perLocal(numLocal() * 2);
+  for (size_t i = 0; i < numLocal(); ++i)
+    for (int k = 0; k < 2; ++k) {
+      perLocal[2 * i] += s[(2 * i + k) * kNumEndFields + kDissipatedTensile];
+      perLocal[2 * i + 1] += s[(2 * i + k) * kNumEndFields + kDissipatedShear];
+    }
+  return rootPerInterface(2, perLocal);
 }
 
 std::vector<double> InterfaceSet::ownedElementLayout(int ncomp, const std::vector<double>& perLocal) const {
@@ -401,8 +405,8 @@ void InterfaceSet::registerState(StateRegistry& registry) {
   // One element field: for each side j of element A, the end fields of both ends and the interface fields.
   static const char* endNames[kNumEndFields] = {
       "damage", "damage type", "stick", "slip path", "last slip", "last opening", "last normal traction",
-      "last cohesive shear", "last friction", "work normal", "work cohesive shear", "work friction", "slip rate",
-      "rupture time"};
+      "last cohesive shear", "last friction", "work normal", "work cohesive shear", "work friction",
+      "dissipated tensile", "dissipated shear", "dissipated friction", "slip rate", "rupture time"};
   static const char* interfaceNames[kNumInterfaceFields] = {"weakening time", "break time"};
   constexpr int perInterface = 2 * kNumEndFields + kNumInterfaceFields;
   FieldEntry entry;

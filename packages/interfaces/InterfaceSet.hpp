@@ -19,9 +19,10 @@
 // Hand-over: the pairs are fixed, so they hold only while the two sides stay near each other. With a contact
 // search over the set (Scene->Contact, Broken interfaces) an end without cohesion (broken, or a fault's) stops
 // acting once its two nodes are further apart than its hand-over radius, and the search carries its contact.
-// Energy: the work of each end's tractions is integrated by the trapezoidal rule (exact for linear springs);
-// stored energy is the integral of the current (damaged) elastic curves; dissipation is their difference, split
-// into the normal (tensile) and shear cohesion and friction.
+// Energy: stored is the law's free energy (the integral of the current, damaged curves, contact and friction
+// springs); dissipated is the law's own, integrated as it evolves: cohesion psi0 dD per mode (tensile, shear),
+// friction mu p d path. The work of each end's tractions (trapezoidal rule) minus both is the quadrature
+// residual, reported on its own so that it cannot hide in (or turn negative) the fracture energies.
 #include "fracas/EnergyLedger.hpp"
 #include "fracas/Gather.hpp"
 #include "fracas/MeshData.hpp"
@@ -43,8 +44,11 @@ struct InterfaceInput {
   double frictionPenalty = 0.0;              // p^f [Pa]
 };
 
+// [J/m]. tensile, shear: the cohesion's psi0 dD; friction: mu p d path; residual: work - stored -
+// dissipated, the trapezoidal rule's error where the curves bend or kink (elastic branch, peak, D = 1, contact,
+// stick and slip), so that the balance still closes.
 struct InterfaceEnergy {
-  double stored = 0.0, tensile = 0.0, shear = 0.0, friction = 0.0;  // [J/m]
+  double stored = 0.0, tensile = 0.0, shear = 0.0, friction = 0.0, residual = 0.0;
 };
 
 // The p^f of a cohesive interface: tau_p / (2 C_II^p) p^c, so cohesion and friction peak at the same slip; with
@@ -92,6 +96,8 @@ class InterfaceSet {
   std::vector<double> rootEndDiagnostics() const;
   // Per interface 4 values: weakening time, break time (-1 before), mean D of the ends, D^T (D-weighted).
   std::vector<double> rootTraceValues() const;
+  // Per interface 2 values: the cohesion dissipated so far, tensile and shear, both ends [J/m].
+  std::vector<double> rootCohesionDissipation() const;
 
  private:
   void selectLocal(const Discretization& mesh);

@@ -1,6 +1,7 @@
-// The damage-zone parameters derived as the paper does, against the oracle numbers of PHYSICS-NOTES section 5
-// (C_II^p = 24.51 / 28.43 MPa for the planar 2 km scenes with d_MC = 0.45; softening lengths 0.41 / 0.35 mm from
-// G_IIC = 5 kJ/m^2 as in the tables), and the errors for negative derived cohesion and bad friction.
+// The damage-zone parameters derived as the paper does, against the oracle numbers of docs/physics.md
+// (C_II^p = 24.51 / 28.43 MPa for the planar 2 km scenes with d_MC = 0.45; the paper's softening lengths
+// 0.41 / 0.35 mm from G_IIC = 5 kJ/m^2 as in the tables, which the law reaches as h / p^c -> 0), and the errors
+// for negative derived cohesion and bad friction.
 #include "fracas/Errors.hpp"
 #include "interfaces/DamageParameters.hpp"
 
@@ -20,9 +21,11 @@ TEST(DamageParameters, CohesionAndSofteningFromTheTablesInputs) {
   const DamageParameters s1 = derived(1.0), s07 = derived(0.7);
   EXPECT_NEAR(s1.cohesion.cohesion / 1e6, 24.51, 0.01);
   EXPECT_NEAR(s07.cohesion.cohesion / 1e6, 28.43, 0.01);
-  EXPECT_NEAR(s1.cohesion.shearSoftening * 1e3, 0.41, 0.005);
-  EXPECT_NEAR(s07.cohesion.shearSoftening * 1e3, 0.35, 0.005);
-  EXPECT_NEAR(s1.cohesion.tensileSoftening * 1e3, 0.175, 0.001);  // 2 x 700 / 8 MPa (the table rounds to 0.18)
+  EXPECT_DOUBLE_EQ(s1.cohesion.shearFractureEnergy, 5000.0);
+  EXPECT_DOUBLE_EQ(s1.cohesion.tensileFractureEnergy, 700.0);
+  EXPECT_NEAR(shearMode(s1.cohesion, 0.0).softening * 1e3, 0.41, 0.005);
+  EXPECT_NEAR(shearMode(s07.cohesion, 0.0).softening * 1e3, 0.35, 0.005);
+  EXPECT_NEAR(tensileMode(s1.cohesion, 0.0).softening * 1e3, 0.175, 0.001);  // 2 x 700 / 8 MPa (the table: 0.18)
   EXPECT_DOUBLE_EQ(s1.cohesion.penalty, 1000.0 * 75e9);
 }
 
@@ -32,7 +35,8 @@ TEST(DamageParameters, DirectValuesWin) {
   list.set("Shear softening", 0.5e-3);
   const DamageParameters p = derived(1.0, list);
   EXPECT_DOUBLE_EQ(p.cohesion.cohesion, 20e6);
-  EXPECT_DOUBLE_EQ(p.cohesion.shearSoftening, 0.5e-3);
+  EXPECT_DOUBLE_EQ(p.cohesion.shearFractureEnergy, 0.5 * 20e6 * 0.5e-3);  // the paper's G = C w / 2
+  EXPECT_DOUBLE_EQ(shearMode(p.cohesion, 0.0).softening, 0.5e-3);
 }
 
 TEST(DamageParameters, NegativeDerivedCohesionNamesItsInputs) {

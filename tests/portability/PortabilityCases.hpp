@@ -169,7 +169,7 @@ struct InterfaceCase {
     auto hT = Kokkos::create_mirror_view(times);
     const double E = 8.1e10;
     hTable(0).cohesive = true;
-    hTable(0).cohesion = {8e6, 10e6, 1.75e-4, 1e-3, 1000 * E};
+    hTable(0).cohesion = {8e6, 10e6, 700.0, 5000.0, 1000 * E};  // G_IC, G_IIC [J/m^2]
     hTable(0).dynamicFriction = 0.2;
     hTable(0).criticalSlip = 1e-3;
     hTable(1).cohesive = false;

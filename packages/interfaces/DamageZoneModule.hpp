@@ -27,6 +27,7 @@ class DamageZoneModule : public Module {
   void writeOutput(const StepState& state, long step, bool last) override;
   std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
   const InterfaceSet& interfaces() const { return interfaces_; }
+  const DamageParameters& parameters() const { return parameters_; }
   InterfaceSet& interfaces() { return interfaces_; }
 
  private:

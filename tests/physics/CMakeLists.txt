@@ -10,3 +10,4 @@ fracas_add_test(NAME test_fragmentation SOURCES test_fragmentation.cpp ${main} L
 fracas_add_test(NAME test_bent_faults SOURCES test_bent_faults.cpp ${main} LABELS physics faults RANKS 1 2)
 fracas_add_test(NAME test_contact SOURCES test_contact.cpp ${main} LABELS physics contact RANKS 1 2)
 fracas_add_test(NAME test_zone_sliding SOURCES test_zone_sliding.cpp ${main} LABELS physics contact interfaces RANKS 1 2)
+fracas_add_test(NAME test_cohesion_energy SOURCES test_cohesion_energy.cpp ${main} LABELS physics interfaces RANKS 1 2)

@@ -6,3 +6,5 @@ fracas_add_test(NAME test_zone_strength SOURCES test_zone_strength.cpp ${PROJECT
                 LABELS physics interfaces)
 fracas_add_test(NAME test_cohesive_energy SOURCES test_cohesive_energy.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
                 LABELS unit interfaces)
+fracas_add_test(NAME test_friction_energy SOURCES test_friction_energy.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+                LABELS unit interfaces)

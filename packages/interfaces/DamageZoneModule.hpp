@@ -1,6 +1,7 @@
 #pragma once
 // The damage zone's cohesive joints as a physics module: forces through an InterfaceSet, the off-fault energy
-// entries (tensile and shear cohesion, friction, stored springs), and the fracture traces (TraceWriter).
+// entries (tensile and shear cohesion, friction, the work's quadrature residual, stored springs), and the
+// fracture traces (TraceWriter).
 #include "interfaces/DamageParameters.hpp"
 #include "interfaces/InterfaceSet.hpp"
 
@@ -26,6 +27,7 @@ class DamageZoneModule : public Module {
   void writeOutput(const StepState& state, long step, bool last) override;
   std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
   const InterfaceSet& interfaces() const { return interfaces_; }
+  const DamageParameters& parameters() const { return parameters_; }
   InterfaceSet& interfaces() { return interfaces_; }
 
  private:

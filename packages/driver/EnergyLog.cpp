@@ -31,10 +31,22 @@ EnergyLog::EnergyLog(const std::string& path, bool writes, long resumeAfterStep)
   headerWritten_ = !kept.empty();
 }
 
-double EnergyLog::relativeBalanceError(const EnergyLedger& ledger, double initialTotal) {
+namespace {
+double scaleOf(const EnergyLedger& ledger, double initialTotal) {
   double scale = std::abs(initialTotal);
   for (const auto& name : ledger.names()) scale = std::max(scale, std::abs(ledger.value(name)));
+  return scale;
+}
+}  // namespace
+
+double EnergyLog::relativeBalanceError(const EnergyLedger& ledger, double initialTotal) {
+  const double scale = scaleOf(ledger, initialTotal);
   return scale > 0.0 ? (ledger.total() - initialTotal) / scale : 0.0;
+}
+
+double EnergyLog::relativeEnergyError(const EnergyLedger& ledger, double initialTotal) {
+  const double scale = scaleOf(ledger, initialTotal);
+  return scale > 0.0 ? (std::abs(ledger.total() - initialTotal) + std::abs(ledger.residual())) / scale : 0.0;
 }
 
 void EnergyLog::append(long step, double time, const EnergyLedger& ledger, double initialTotal) {

@@ -13,6 +13,9 @@ class EnergyLog {
   // `initialTotal` is the balance at the start of the run.
   void append(long step, double time, const EnergyLedger& ledger, double initialTotal);
   static double relativeBalanceError(const EnergyLedger& ledger, double initialTotal);
+  // What a run is judged by: |balance error| plus the modules' quadrature residuals (which close the balance
+  // but are errors all the same), over the same scale.
+  static double relativeEnergyError(const EnergyLedger& ledger, double initialTotal);
 
  private:
   std::string path_;

@@ -138,6 +138,8 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     // The balance is judged from this step on: a nucleation's sudden stress drop makes the first few steps'
     // relative error large (0.2 at step 3 of the quick planar scene, 0.015 at step 30) while energies are small.
     constexpr long balanceWarmUpSteps = 50;
+    // Judged at least this often, whatever the energy rows' interval: a blow-up's peak may fall between rows.
+    constexpr long balanceCheckEvery = 100;
 
     installStopHandlers();  // the app installs them earlier; a host application may not have
     const auto start = Clock::now();
@@ -157,15 +159,17 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
       }
       if (snapshot) writer.writeSnapshot(s, integrator.time());
       for (const auto& m : integrator.modules()) m->writeOutput(integrator.currentState(), s, last);
-      if (s % energyEvery == 0 || last) {
+      const bool energyRow = s % energyEvery == 0 || last;
+      if (energyRow || s % balanceCheckEvery == 0) {
         const EnergyLedger energy = integrator.energy();
-        energyLog.append(s, integrator.time(), energy, initialTotal);
-        const double balance = EnergyLog::relativeBalanceError(energy, initialTotal);
+        if (energyRow) energyLog.append(s, integrator.time(), energy, initialTotal);
+        const double error = EnergyLog::relativeEnergyError(energy, initialTotal);
         const bool judged = s >= balanceWarmUpSteps;
-        peaks.update(judged ? balance : 0.0, integrator.maxSpeed());
-        if (judged && !(std::abs(balance) <= settings.run.balanceTolerance)) {
+        peaks.update(judged ? error : 0.0, integrator.maxSpeed());
+        if (judged && !(error <= settings.run.balanceTolerance)) {
           std::ostringstream msg;
-          msg << "the energy balance error reached " << balance << " at step " << s << " (t = " << integrator.time()
+          msg << "the energy balance error (quadrature residuals included) reached " << error << " at step " << s
+              << " (t = " << integrator.time()
               << " s), above 'Balance tolerance' = " << settings.run.balanceTolerance
               << " in Scene->Run: the run is unstable (time step " << dt << " s, " << dt / scene.stableLimit().dt
               << " of the stable limit " << scene.stableLimit().dt << " s) or the scene is ill-posed; max speed "

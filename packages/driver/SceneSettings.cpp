@@ -63,9 +63,10 @@ Teuchos::ParameterList runValidParameters() {
   params::addDouble(valid, "Progress interval", 10.0, "s", "Wall-clock time between progress lines.", 0.0);
   params::addBool(valid, "Quiet", false, "No progress lines (the command line's --quiet does the same).");
   params::addDouble(valid, "Balance tolerance", 0.05, "-",
-                    "A run fails (exit 3, earlier results kept) once the relative energy balance error, checked at "
-                    "every row of energy.csv from step 50 on, exceeds this: a finite blow-up (a forced unstable "
-                    "step) breaks the balance even when it never overflows. Stable runs stay below 1e-2.",
+                    "A run fails (exit 3, earlier results kept) once the relative energy balance error, the "
+                    "modules' quadrature residuals counted as error, exceeds this; judged every 100 steps and at "
+                    "every row of energy.csv from step 50 on. A finite blow-up (a forced unstable step) breaks the "
+                    "balance even when it never overflows. Stable runs stay below 1e-2.",
                     1e-12, 1.0);
   return valid;
 }

@@ -29,7 +29,7 @@ void DamageZoneModule::addEnergy(const StepState& state, EnergyLedger& ledger) c
   ledger.add("off-fault cohesion shear", EnergyKind::Dissipated, e.shear);
   ledger.add("off-fault friction", EnergyKind::Dissipated, e.friction);
   // Not a physical loss: the trapezoidal work's error, kept apart so that the entries above are the law's own.
-  ledger.add("off-fault quadrature residual", EnergyKind::Dissipated, e.residual);
+  ledger.add("off-fault quadrature residual", EnergyKind::Residual, e.residual);
   ledger.add("interface springs", EnergyKind::Stored, e.stored);
 }
 

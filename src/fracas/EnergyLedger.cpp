@@ -31,6 +31,13 @@ double EnergyLedger::total() const {
   return sum;
 }
 
+double EnergyLedger::residual() const {
+  double sum = 0.0;
+  for (const auto& [name, e] : entries_)
+    if (e.kind == EnergyKind::Residual) sum += e.value;
+  return sum;
+}
+
 double EnergyLedger::value(const std::string& name) const {
   auto it = entries_.find(name);
   return it == entries_.end() ? 0.0 : it->second.value;

@@ -12,7 +12,10 @@ namespace fracas {
 enum class EnergyKind {
   Stored,     // kinetic, strain
   Dissipated, // absorbed at boundaries, viscous damping, friction, fracture
-  Input       // work of external loads
+  Input,      // work of external loads
+  Residual    // what a module's time quadrature of its work leaves over once stored and dissipated energy are
+              // taken from its laws: it closes the books like a dissipation, but it is an error, and the driver
+              // counts it as one when it judges a run's stability
 };
 
 class EnergyLedger {
@@ -20,7 +23,8 @@ class EnergyLedger {
   void add(const std::string& name, EnergyKind kind, double value);
   // Sums every entry over ranks (collective; every rank must hold the same entry names).
   void sumOverRanks(const Teuchos::Comm<int>& comm);
-  double total() const;  // stored + dissipated - input
+  double total() const;     // stored + dissipated + residual - input
+  double residual() const;  // the sum of the Residual entries
   const std::vector<std::string>& names() const { return order_; }
   double value(const std::string& name) const;
   EnergyKind kind(const std::string& name) const { return entries_.at(name).kind; }

@@ -138,11 +138,11 @@ def cases():
              quick.replace(param("S ratio", "1.0"), param("S ratio", 0.3)), fronts=True),
         Case("brink_0.99", "quick S = 1.0 damage scene with closeness to failure 0.99, 3 s",
              damage3.replace(param("Closeness to failure", 0.45), param("Closeness to failure", 0.99)), fronts=True,
-             known="the fault's front runs at 1.14 c_p: the zone at 0.99 of failure breaks ahead of the P wave"),
+             known="the fault's front runs at 1.22 c_p (cause not established, docs/stability.md)"),
         Case("dc_1e-4_fault", "quick S = 1.0 damage scene, the fault (inside the zone) with D_c = 1e-4 m, 4500 x "
              "below the resolved 0.45 m, 3 s",
              damage3.replace(param("Dc", 0.45), param("Dc", 1e-4)), fronts=True,
-             known="the front runs at 1.24 c_p: an unresolved weakening rides the discrete scheme's precursor"),
+             known="the fault's front runs at 1.24 c_p (cause not established, docs/stability.md)"),
         Case("dc_1e-4_zone", "quick S = 1.0 damage scene with the zone's D_c = 1e-4 m, 3 s",
              add(damage3, law, param("Dc", 1e-4)), fronts=True),
         Case("everywhere_contact", "damage everywhere with the contact search, a 0.5 m pulse of width 250 m "
@@ -248,7 +248,7 @@ for _case in cases():
 
 
 def table(work):
-    print("| case | what | exit | steps | peak max speed (m/s) | peak balance error | balance drift | lowest "
+    print("| case | what | exit | steps | peak max speed (m/s) | peak energy error | balance drift | lowest "
           "dissipation / largest entry | fastest front / c_p | wall (s) |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for case in cases():

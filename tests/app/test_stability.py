@@ -137,8 +137,7 @@ def cases():
         Case("supershear_s0.3", "quick planar scene with S = 0.3 (strong supershear), no damage",
              quick.replace(param("S ratio", "1.0"), param("S ratio", 0.3)), fronts=True),
         Case("brink_0.99", "quick S = 1.0 damage scene with closeness to failure 0.99, 3 s",
-             damage3.replace(param("Closeness to failure", 0.45), param("Closeness to failure", 0.99)), fronts=True,
-             known="the fault's front runs at 1.22 c_p (cause not established, docs/stability.md)"),
+             damage3.replace(param("Closeness to failure", 0.45), param("Closeness to failure", 0.99)), fronts=True),
         Case("dc_1e-4_fault", "quick S = 1.0 damage scene, the fault (inside the zone) with D_c = 1e-4 m, 4500 x "
              "below the resolved 0.45 m, 3 s",
              damage3.replace(param("Dc", 0.45), param("Dc", 1e-4)), fronts=True,
@@ -160,26 +159,29 @@ def cases():
 
 
 def front_speed_ratio(results, scene):
-    """The largest rupture-front speed over 1 km windows along the fault outside the nucleation patch (which
-    fails at once, by construction), over c_p."""
+    """The fastest rupture front over 1 km windows of the fault outside the nucleation patch (which fails at once,
+    by construction), over c_p, counting only windows where every node ruptured (a coherent front, not isolated
+    nodes set off by the damage around them); and how far the rupture anywhere preceded the P wave that leaves
+    the patch edges at t = 0 (causality: negative or about zero)."""
     import re
     patch = float(re.search(r'<Parameter name="Length" type="double" value="([^"]*)"/>', scene).group(1))
     with h5py.File(os.path.join(results, "faults.h5"), "r") as f:
         g = f[list(f.keys())[0]]
         x, t = np.array(g["nodes"][:, 0]), np.array(g["rupture_time"])
-    ruptured = (t >= 0) & (np.abs(x) > patch / 2 + 500.0)
-    x, t = x[ruptured], t[ruptured]
+    outside = np.abs(x) > patch / 2 + 500.0
+    x, t = x[outside], t[outside]
     order = np.argsort(x)
     x, t = x[order], t[order]
+    ruptured = t >= 0
+    lead = float(np.max((np.abs(x[ruptured]) - patch / 2) / CP - t[ruptured])) if ruptured.any() else 0.0
     fastest = 0.0
     for i in range(len(x)):
         window = (x >= x[i]) & (x <= x[i] + 1000.0)
-        if window.sum() < 4 or np.ptp(t[window]) <= 0:
+        if window.sum() < 4 or not ruptured[window].all() or np.ptp(t[window]) <= 0:
             continue
         slope = abs(np.polyfit(x[window], t[window], 1)[0])  # s/m
-        if slope > 0:
-            fastest = max(fastest, 1.0 / slope)
-    return fastest / CP
+        fastest = max(fastest, 1.0 / slope)
+    return fastest / CP, lead
 
 
 def run_case(work, case):
@@ -213,7 +215,7 @@ def run_case(work, case):
                min_dissipated=min([v for n, v in lowest.items() if any(d in n for d in DISSIPATED)] or [0.0]),
                min_kinetic=lowest.get("kinetic", 0.0), names=names, lowest=lowest)
     if case.fronts:
-        row["front"] = front_speed_ratio(results, case.scene)
+        row["front"], row["lead"] = front_speed_ratio(results, case.scene)
     return row
 
 
@@ -232,6 +234,8 @@ class Stability(harness.WorkDirTest):
                 self.assertGreaterEqual(low, -1e-8, f"'{name}' went negative: {low:.3g} of the largest entry")
         if case.fronts:
             self.assertLess(row["front"], 1.0, "a rupture front outran c_p")
+            # Half a quick element at c_p: the discrete P wave's onset is spread over about an element.
+            self.assertLess(row["lead"], 0.02, "the rupture arrived before the P wave from the patch could")
         if case.files:
             self.assertTrue(row["warned"], "--check did not warn about the slivers")
         if case.drift is not None:
@@ -249,16 +253,17 @@ for _case in cases():
 
 def table(work):
     print("| case | what | exit | steps | peak max speed (m/s) | peak energy error | balance drift | lowest "
-          "dissipation / largest entry | fastest front / c_p | wall (s) |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "dissipation / largest entry | fastest front / c_p | ahead of the P wave (s) | wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for case in cases():
         r = run_case(work, case)
         front = f"{r['front']:.3f}" if "front" in r else "-"
+        lead = f"{r['lead']:.3f}" if "lead" in r else "-"
         if r["exit"] != 0:
-            print(f"| `{case.name}` | {case.what} | {r['exit']} | - | - | - | - | - | - | {r['wall']:.1f} |")
+            print(f"| `{case.name}` | {case.what} | {r['exit']} | - | - | - | - | - | - | - | {r['wall']:.1f} |")
             continue
         print(f"| `{case.name}` | {case.what} | {r['exit']} | {r['steps']} | {r['peak_speed']:.3g} | "
-              f"{r['peak_balance']:.2g} | {r['drift']:.2g} | {r['min_dissipated']:.2g} | {front} | "
+              f"{r['peak_balance']:.2g} | {r['drift']:.2g} | {r['min_dissipated']:.2g} | {front} | {lead} | "
               f"{r['wall']:.1f} |", flush=True)
 
 

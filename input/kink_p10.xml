@@ -9,7 +9,7 @@
      (-10500, 0), 2000 m from the -x tip, so the rupture comes to the kink from one side as in the paper.
      Expected (section 6): without damage the rupture runs through the bend (alpha = +10 deg, after Templeton et
      al. 2009); with damage at +10 deg it is arrested at the kink and a secondary branch grows on the
-     extensional side. Kink-table values (PHYSICS-NOTES section 5, third row), on a fault along x: depth 2400.96
+     extensional side. Kink-table values (docs/physics.md, third row), on a fault along x: depth 2400.96
      m, sigma_n = 40.00 MPa, tau0 = 16.00 MPa, sigma_xx0 = -21.52 MPa, sigma_1 / sigma_2 = -49.24 / -12.29 MPa,
      C_II^p = 29.42 MPa, S = 1, f_s = 0.6, f_d = 0.2, D_c = 0.25 m, R0 = 552 m, L_c = 1194 m, L_trans = 16015 m.
      Mesh (paper): ds = 55 m on the faults (R0/ds = 10.0), coarse 2000 m, Growth distance 12000 m, absorbing

@@ -4,7 +4,7 @@
      3000 m (2.5 R0) of the fault is a cohesive interface with the paper's off-fault law: C_I^p = 8 MPa, C_II^p
      from closeness to failure d_MC = 0.45 (28.43 MPa at S = 0.7), G_IC = 700 J/m^2, G_IIC = 5 kJ/m^2,
      p^c = 1000 E, off-fault f_s = 0.6, f_d = 0.2, D_c = 1 mm (same law as input/planar_s0.7_damage_quick.xml).
-     Oracle numbers (PHYSICS-NOTES section 5): sigma_n = 33.32 MPa, tau0 = 14.50 MPa, sigma_xx0 = -16.57 MPa,
+     Oracle numbers (docs/physics.md): sigma_n = 33.32 MPa, tau0 = 14.50 MPa, sigma_xx0 = -16.57 MPa,
      sigma_1 / sigma_2 = -41.69 / -8.20 MPa, C_II^p = 28.43 MPa, D_c = 0.450 m, R0 = 1194 m, L_c = 1864 m,
      L_trans = 9320 m (7.8 R0).  Expected (section 6): damage mostly on the extensional side, the supershear
      transition delayed and the rupture velocity lower than without damage, a gap in damage where the rupture

@@ -1,6 +1,6 @@
 <!-- Planar fault at 2 km depth, supershear (S = 0.7), no off-fault damage, quick version: R0/ds = 5.2
      (ds = 230 m on the fault), a 64 km x 28 km domain with absorbing sides and a 54 km fault, long enough for the
-     transition (L_trans = 9320 m = 7.8 R0, PHYSICS-NOTES section 5), a tapered nucleation patch of 2234 m (the
+     transition (L_trans = 9320 m = 7.8 R0, docs/physics.md), a tapered nucleation patch of 2234 m (the
      paper's) in the middle. sigma_n = 33.32 MPa, tau0 = 14.50 MPa, L_c = 1864 m. Traction at split nodes. -->
 <ParameterList name="Scene">
   <Parameter name="Name" type="string" value="planar_s0.7_quick"/>

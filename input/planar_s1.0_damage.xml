@@ -5,7 +5,7 @@
      C_I^p = 8 MPa, C_II^p from closeness to failure d_MC = 0.45 (24.51 MPa), G_IC = 700 J/m^2,
      G_IIC = 5 kJ/m^2, p^c = 1000 E, off-fault f_s = 0.6, f_d = 0.2, D_c = 1 mm (same law as
      input/planar_s1.0_damage_quick.xml).
-     Oracle numbers (PHYSICS-NOTES section 5): sigma_n = 33.32 MPa, tau0 = 13.33 MPa, sigma_xx0 = -17.93 MPa,
+     Oracle numbers (docs/physics.md): sigma_n = 33.32 MPa, tau0 = 13.33 MPa, sigma_xx0 = -17.93 MPa,
      sigma_1 / sigma_2 = -41.01 / -10.24 MPa, C_II^p = 24.51 MPa, D_c = 0.450 m, R0 = 1194 m, L_c = 2580 m,
      L_trans = 34600 m.  Expected (section 6): damage mostly on the extensional side, no supershear transition
      within the domain.

@@ -1,7 +1,7 @@
 <!-- Planar fault at 2 km depth, sub-Rayleigh (S = 1.0), no off-fault damage, quick version: R0/ds = 5.2
      (ds = 230 m on the fault), a 40 km x 20 km domain with absorbing sides, a 30 km fault with a tapered
      nucleation patch of 3092 m (the paper's patch, about 1.2 L_c) in the middle. Traction at split nodes.
-     PHYSICS-NOTES section 5: sigma_n = 33.32 MPa, tau0 = 13.33 MPa, R0 = 1194 m, L_c = 2580 m. -->
+     docs/physics.md: sigma_n = 33.32 MPa, tau0 = 13.33 MPa, R0 = 1194 m, L_c = 2580 m. -->
 <ParameterList name="Scene">
   <Parameter name="Name" type="string" value="planar_s1.0_quick"/>
   <ParameterList name="Mesh">

@@ -12,7 +12,7 @@
      peak friction f_d + 0.9 (f0 - f_d) at each node (fracas' default). The whole fault lies inside the
      low-cohesion band, as in the paper. Expected (section 6): without damage the rupture runs bilaterally; with
      damage the paper's abrupt patch failed to nucleate to one side and roughness-induced cracks arrested the
-     other. Kink-table values (PHYSICS-NOTES section 5, third row), on a fault along x: depth 2400.96 m, sigma_n
+     other. Kink-table values (docs/physics.md, third row), on a fault along x: depth 2400.96 m, sigma_n
      = 40.00 MPa, tau0 = 16.00 MPa, sigma_xx0 = -21.52 MPa, sigma_1 / sigma_2 = -49.24 / -12.29 MPa, C_II^p =
      29.42 MPa, S = 1, f_s = 0.6, f_d = 0.2, D_c = 0.25 m, R0 = 552 m, L_c = 1194 m, L_trans = 16015 m. Mesh
      (paper): ds = 55 m on the faults (R0/ds = 10.0), coarse 2000 m, Growth distance 12000 m, absorbing sides;

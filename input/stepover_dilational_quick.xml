@@ -8,7 +8,7 @@
      restraining) the compressional step. This one is offset to -y. Both faults are along x: sigma_n = 40 MPa,
      tau0 = 16 MPa, S = 1 on each. Expected (section 6, dilational): no jump to the second fault without damage;
      with damage, fractures from the +x tip of the main fault reach the second fault and nucleate a secondary
-     rupture on it (the paper: at T ~ 6.8 s). Kink-table values (PHYSICS-NOTES section 5, third row), on a fault
+     rupture on it (the paper: at T ~ 6.8 s). Kink-table values (docs/physics.md, third row), on a fault
      along x: depth 2400.96 m, sigma_n = 40.00 MPa, tau0 = 16.00 MPa, sigma_xx0 = -21.52 MPa, sigma_1 / sigma_2
      = -49.24 / -12.29 MPa, C_II^p = 29.42 MPa, S = 1, f_s = 0.6, f_d = 0.2, D_c = 0.25 m, R0 = 552 m, L_c =
      1194 m, L_trans = 16015 m. Mesh (quick): ds = 105 m on the faults (R0/ds = 5.3), coarse 1000 m, Growth

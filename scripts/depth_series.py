@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generates the depth series of Okubo et al. (section "Depth", PHYSICS-NOTES sections 4-6): the quick planar
+"""Generates the depth series of Okubo et al. (section "Depth", docs/physics.md): the quick planar
 S = 1.0 damage scene (input/planar_s1.0_damage_quick.xml) at depths z = 2..10 km, non-dimensionalised by R0.
 
 Physics.  The initial stress follows the depth (the scene's Initial Stress, Type depth), computed exactly as
@@ -9,7 +9,7 @@ fracas does (src/fracas/Material.cpp, stressFromDepth):
 with rho the Material's Density, and psi, f_s, f_d, rho_w, g, S those of the Initial Stress list (fracas'
 defaults where the scene leaves them out).  The fault has a constant fracture energy G_IIC (3 MJ/m^2), so
     D_c(z) = 2 G / ((f_s - f_d)(-sigma_yy0(z))),
-    R0(z)  = 9 pi / (16 (1 - nu)) mu G / ((f_s - f_d)(-sigma_yy0(z)))^2    (PHYSICS-NOTES section 4),
+    R0(z)  = 9 pi / (16 (1 - nu)) mu G / ((f_s - f_d)(-sigma_yy0(z)))^2    (docs/physics.md),
 with f_s, f_d of the fault; R0 falls from 1194 m at 2 km to 48 m at 10 km.  Every length of the scene (domain,
 fault points, nucleation patch, element sizes, Growth distance, damage-zone Half width or Polygon) and every
 time (End time, Output interval, fault Output interval, Stiffness damping, Trace interval, Checkpoint interval)
@@ -180,7 +180,7 @@ def generate(base, z, G, out_dir):
 
     sxx, syy, sxy = base.sigma(z)
     header = (
-        f"<!-- Depth series (Okubo et al., PHYSICS-NOTES sections 4-6), z = {km} km: the quick planar S = 1.0 scene with\n"
+        f"<!-- Depth series (Okubo et al., docs/physics.md), z = {km} km: the quick planar S = 1.0 scene with\n"
         f"     off-fault damage ({os.path.relpath(base.path, ROOT)}, at {base.depth / 1e3:g} km) moved to {km} km depth "
         f"with a constant\n"
         f"     fault fracture energy G_IIC = {G / 1e6:g} MJ/m^2, written by scripts/depth_series.py.\n"

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Generates the geometrically complex scenes of Okubo et al. (2019), sections "Rupture along a kink", "Rupture on
-a step-over fault system" and "Rupture along a rough fault" (PHYSICS-NOTES sections 5-6): a fault kink, a
+a step-over fault system" and "Rupture along a rough fault" (docs/physics.md): a fault kink, a
 step-over of two parallel faults and a self-similar rough fault, each with or without off-fault damage, at a quick
 or at the paper's resolution.  Each call writes one complete scene (default into input/) whose header comment says
 what it is, the oracle numbers, the conventions, and the command that regenerates it.
@@ -16,8 +16,8 @@ Every option can also be spelled with a single dash (-alpha 10 -quick): the head
 because "--" may not appear inside an XML comment.  --check FRACAS runs `FRACAS --check` on the written scene and
 puts what it reports (elements, nodes, interfaces, stable dt, time step, steps, R0, L_c) into the header.
 
-Physics (the kink table of the paper, PHYSICS-NOTES section 5, third row).  The initial stress is Scene->Initial
-Stress Type depth, computed by fracas exactly as in PHYSICS-NOTES section 1, at the depth where
+Physics (the kink table of the paper, docs/physics.md, third row).  The initial stress is Scene->Initial
+Stress Type depth, computed by fracas exactly as in docs/physics.md, at the depth where
 sigma_n = -sigma_yy0 = 40 MPa: z = 40 MPa / ((rho - rho_w) g) = 2400.96 m, with S = 1.0, psi = 60 deg, f_s = 0.6,
 f_d = 0.2, so tau0 = sigma_yx0 = 16 MPa, sigma_xx0 = -21.52 MPa, sigma_1 / sigma_2 = -49.24 / -12.29 MPa.  Main
 fault: f_s = 0.6, f_d = 0.2, D_c = 0.25 m (G_IIC^f = 2 MJ/m^2), hence R0 = 552 m, L_c = 1194 m, L_trans = 16000 m
@@ -56,7 +56,7 @@ height PSD is multiplied into the Fourier transform of white noise).  Convention
   P_h(k) = E |Y(k)|^2 / L                       (two-sided, so  mean(y^2) = 1/(2 pi) * integral of P_h dk),
   P_h(k) = (2 pi)^3 beta^2 |k|^-3               (height: self-similar, Hurst exponent 1),
   P_m(k) = k^2 P_h(k) = (2 pi)^3 beta^2 |k|^-1  (slope m = dy/dx).
-The paper's line "P_m(k) = (2 pi)^3 beta^2 |k|^-1, where k is the wave number" (and PHYSICS-NOTES section 6) is the
+The paper's line "P_m(k) = (2 pi)^3 beta^2 |k|^-1, where k is the wave number" (and docs/physics.md) is the
 spectrum of the slope m = dy/dx, not of the height: a height spectrum falling as |k|^-1 would not be
 self-similar (its rms over a band of wavelengths would not grow with the wavelength) and is not Dunham's.  Read
 as a height spectrum it is a typo for |k|^-3; read as the slope's (P_m, m for slope) it is right; either way the
@@ -85,7 +85,7 @@ step-over (its second fault, close to failure after the main rupture stops, was 
 domain and not by 10 s in the small one).  Stiffness damping 0.2 x the elastic time step of the scene without
 damage (with --check: the step fracas picks for it without damping, measured; without: estimated from ds; the same
 value with damage, as in the planar scenes), against grid-scale oscillation of split nodes (docs/accuracy.md).
-Nucleation: tapered (a cosine ramp over a tenth of the patch at each edge, PHYSICS-NOTES section 3); --abrupt
+Nucleation: tapered (a cosine ramp over a tenth of the patch at each edge, docs/physics.md); --abrupt
 gives the paper's step.
 """
 import argparse
@@ -172,7 +172,7 @@ def f0_of_angle(theta_degrees):
 
 
 def scales(sigma_n=SIGMA_N, tau0=None):
-    """R0, L_c, L_trans (PHYSICS-NOTES section 4) for the main-fault friction."""
+    """R0, L_c, L_trans (docs/physics.md) for the main-fault friction."""
     if tau0 is None:
         tau0 = initial_stress()[2]
     mu, nu = SHEAR_MODULUS, POISSON
@@ -352,7 +352,7 @@ def oracle_text():
     s1, s2 = principal(s)
     r0, lc, lt = scales()
     c2 = cohesion_from_dmc(0.45, FS, s)
-    return (f"Kink-table values (PHYSICS-NOTES section 5, third row), on a fault along x: depth {DEPTH:.2f} m, "
+    return (f"Kink-table values (docs/physics.md, third row), on a fault along x: depth {DEPTH:.2f} m, "
             f"sigma_n = {-s[1] / 1e6:.2f} MPa, tau0 = {s[2] / 1e6:.2f} MPa, sigma_xx0 = {s[0] / 1e6:.2f} MPa, "
             f"sigma_1 / sigma_2 = {s1 / 1e6:.2f} / {s2 / 1e6:.2f} MPa, C_II^p = {c2 / 1e6:.2f} MPa, S = {S_RATIO:g}, "
             f"f_s = {FS:g}, f_d = {FD:g}, D_c = {DC:g} m, R0 = {r0:.0f} m, L_c = {lc:.0f} m, "

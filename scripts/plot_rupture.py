@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Plots the rupture on one fault of a Fracas run, after the paper's Figures 9 and 10 (Okubo et al., FDEM
-earthquake rupture; /work/shared/reference/okubo-fdem-earthquake-rupture.tex):
+earthquake rupture; Okubo et al. 2019, Geophys. J. Int. 217):
 
   RESULTS_DIR/rupture_xt.png        (rupture_xt_<fault>.png when the run has several faults) x-t diagram of the slip rate: x / R0 (along the fault, from the hypocentre)
                                     against t / (R0 / c_s), with reference lines of slope c_p, c_s and c_R from

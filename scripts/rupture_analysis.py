@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Rupture velocity along a fault from the first-arrival (rupture) times that Fracas writes to
 <results>/faults.h5 (packages/faults/FaultRecorder.hpp), following Okubo et al. (FDEM earthquake rupture paper,
-/work/shared/reference/okubo-fdem-earthquake-rupture.tex, section "Rupture velocity" and Figure 10).
+Okubo et al. 2019, Geophys. J. Int. 217, section "Rupture velocity" and Figure 10).
 
 Usage (CLI):  rupture_analysis.py RESULTS_DIR [--fault NAME] [--R0 m] [--scene SCENE.xml] [--window N] [--all]
 prints distance/R0, v_r/c_s +- error and the regime along both sides of the hypocentre, and the supershear
@@ -62,7 +62,7 @@ spacing and the sampling rate of slip velocity."  The paper gives no formulas; t
    two).
 
 The paper's text speaks of rupture velocity "as a function of time"; here it is given against distance (the
-arrival time of each node is printed alongside).  Wave speeds default to the tables' rock (PHYSICS-NOTES
+arrival time of each node is printed alongside).  Wave speeds default to the tables' rock (docs/physics.md
 section 4: c_s = 3333.3, c_R = 3064.7, c_p = 5773.5 m/s) and are read from `fracas --check` when a scene is
 found; lengths are reported as distance / R0 and times as t / (R0 / c_s).
 """

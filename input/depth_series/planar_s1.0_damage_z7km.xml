@@ -1,4 +1,4 @@
-<!-- Depth series (Okubo et al., PHYSICS-NOTES sections 4-6), z = 7 km: the quick planar S = 1.0 scene with
+<!-- Depth series (Okubo et al., docs/physics.md), z = 7 km: the quick planar S = 1.0 scene with
      off-fault damage (input/planar_s1.0_damage_quick.xml, at 2 km) moved to 7 km depth with a constant
      fault fracture energy G_IIC = 3 MJ/m^2, written by scripts/depth_series.py.
      Initial stress (fracas stressFromDepth): sigma_yy0 = -116.6 MPa, sigma_xy0 = 46.65 MPa,

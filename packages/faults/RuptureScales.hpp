@@ -1,5 +1,5 @@
 #pragma once
-// Length and time scales of a slip-weakening rupture (PHYSICS-NOTES section 4), for --check and the scenes.
+// Length and time scales of a slip-weakening rupture (docs/physics.md), for --check and the scenes.
 namespace fracas::faults {
 
 struct RuptureScales {

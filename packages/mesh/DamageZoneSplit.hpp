@@ -1,6 +1,6 @@
 #pragma once
 // The damage zone: inside it every element edge is a potential failure plane (a cohesive interface), so the
-// triangles there do not share nodes; outside, the mesh stays a continuum. See PHYSICS-NOTES section 3.
+// triangles there do not share nodes; outside, the mesh stays a continuum. See docs/physics.md.
 #include "fracas/MeshData.hpp"
 
 #include <array>

@@ -33,7 +33,7 @@ Teuchos::ParameterList initialStressValidParameters() {
   Teuchos::ParameterList valid("Initial Stress");
   params::addString(valid, "Type", "tensor",
                     "tensor: Sxx, Syy, Sxy given; depth: from Depth, S ratio, Psi and the friction coefficients "
-                    "(PHYSICS-NOTES section 1).",
+                    "(docs/physics.md).",
                     {"tensor", "depth"});
   params::addDouble(valid, "Sxx", 0.0, "Pa", "Initial stress sigma_xx, tension positive (tensor).");
   params::addDouble(valid, "Syy", 0.0, "Pa", "Initial stress sigma_yy, tension positive (tensor).");

@@ -33,7 +33,7 @@ struct InitialStress {
 Teuchos::ParameterList materialValidParameters();
 Material parseMaterial(Teuchos::ParameterList& list);  // validates "Scene->Material"
 
-// The initial stress is given as a tensor, or from depth as in the paper (PHYSICS-NOTES section 1):
+// The initial stress is given as a tensor, or from depth as in the paper (docs/physics.md):
 //   sigma_yy = -(rho - rho_w) g z,  sigma_xy = (f_s + S f_d) / (1 + S) (-sigma_yy),
 //   sigma_xx = (1 - 2 sigma_xy / (tan(2 psi) sigma_yy)) sigma_yy,
 // with rho the material density and psi the angle of the most compressive principal stress to the x axis.

@@ -1,4 +1,4 @@
-"""The paper's geometric cases without damage (PHYSICS-NOTES section 6; scenes from scripts/fault_geometry.py):
+"""The paper's geometric cases without damage (docs/physics.md; scenes from scripts/fault_geometry.py):
 - kink of +10 degrees (bend towards the compressional side): the rupture runs through the bend to the tip;
 - dilational step-over (600 m wide, 2.5 km overlap): the rupture does not jump, the second fault never weakens
   (slip below D_c) within the paper's window, 6.8 s, twice the time the main rupture takes to reach its tips;

@@ -1,4 +1,4 @@
-"""The quick planar S = 1.0 scene with off-fault damage (PHYSICS-NOTES sections 3 and 6):
+"""The quick planar S = 1.0 scene with off-fault damage (docs/physics.md):
 - with very high cohesion (the paper's "without damage") the zone is only a penalty compliance: rupture times at
   +-10 R0 within 2 % of the model without a zone (split nodes, issue 3);
 - with the paper's cohesion, more interfaces break on the extensional side of each rupture front than on the

@@ -1,5 +1,5 @@
 """The depth-series generator (scripts/depth_series.py): at constant G_IIC the process zone R0 that `fracas --check`
-prints for each generated scene falls with depth as PHYSICS-NOTES section 5 says (1194 m at 2 km to 48 m at
+prints for each generated scene falls with depth as docs/physics.md says (1194 m at 2 km to 48 m at
 10 km, within 1 % of the notes' rounded values), and every length of a scene scales with its R0, so the
 models compare non-dimensionally: the same mesh in units of R0 (element count within 1 %)."""
 import os

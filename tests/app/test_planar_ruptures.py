@@ -1,4 +1,4 @@
-"""The quick planar scenes of the paper without damage (PHYSICS-NOTES sections 5-7): the sub-Rayleigh one
+"""The quick planar scenes of the paper without damage (docs/physics.md): the sub-Rayleigh one
 (S = 1.0) is bilateral and symmetric and stays below c_R; the supershear one (S = 0.7) goes beyond c_s and stays
 below c_p, with its transition within a factor 2 of L_trans; both close their energy budget within 1%."""
 import csv
@@ -11,7 +11,7 @@ import numpy as np
 
 import harness
 
-R0 = 1194.0  # m, PHYSICS-NOTES section 5
+R0 = 1194.0  # m, docs/physics.md
 CS, CR, CP = 3333.3, 3064.7, 5773.5
 L_TRANS_S07 = 9320.0
 INPUT = os.path.join(harness.HERE, "..", "..", "input")

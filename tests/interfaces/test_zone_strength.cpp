@@ -1,6 +1,6 @@
 // The damage zone as a material: a strip with every edge a cohesive interface, loaded slowly, must start to
 // break when the applied stress reaches the interface strength the law was given: C_I^p in uniaxial tension,
-// C_II^p + f_s sigma_n in shear under confinement (Mohr-Coulomb, PHYSICS-NOTES sections 2-3), within 2 %.
+// C_II^p + f_s sigma_n in shear under confinement (Mohr-Coulomb, docs/physics.md), within 2 %.
 #include "SceneText.hpp"
 #include "interfaces/DamageZoneModule.hpp"
 

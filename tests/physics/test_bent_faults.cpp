@@ -15,7 +15,7 @@ using test::text;
 
 namespace {
 
-// The 2 km depth stress of PHYSICS-NOTES section 5 (sigma_xx0, sigma_n, tau0 of the planar S = 1.0 case), given as
+// The 2 km depth stress of docs/physics.md (sigma_xx0, sigma_n, tau0 of the planar S = 1.0 case), given as
 // a tensor so the test resolves it itself.
 const InitialStress kStress{-17.93e6, -33.32e6, 13.33e6};
 

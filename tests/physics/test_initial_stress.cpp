@@ -1,4 +1,4 @@
-// The initial stress from depth against the oracle numbers of PHYSICS-NOTES section 5, and the reference-state
+// The initial stress from depth against the oracle numbers of docs/physics.md, and the reference-state
 // promise: a prestressed body with nothing to set it off stays at rest.
 #include "SceneText.hpp"
 

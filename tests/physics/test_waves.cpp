@@ -1,5 +1,5 @@
 // Plane P and S waves in a strip: their arrival speeds must be within 1% of c_p = 5773.5 m/s and
-// c_s = 3333.3 m/s (PHYSICS-NOTES section 4), measured between two receivers from the time of the pulse peak.
+// c_s = 3333.3 m/s (docs/physics.md), measured between two receivers from the time of the pulse peak.
 #include "SceneText.hpp"
 
 #include <gtest/gtest.h>

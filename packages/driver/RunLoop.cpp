@@ -42,7 +42,7 @@ std::string jsonNumber(double value) {
   return out.str();
 }
 
-// The largest |balance error| and max speed seen at the energy rows of the run, kept across restarts.
+// The largest energy error and max speed seen at the balance checks of the run, kept across restarts.
 struct RunPeaks {
   double balanceError = 0.0;
   double maxSpeed = 0.0;

@@ -76,6 +76,8 @@ import sys
 import h5py
 import numpy as np
 
+import transition_measures as tm
+
 C_S = 3333.3
 C_R = 3064.7
 C_P = 5773.5
@@ -315,8 +317,8 @@ def analyse(fault, R0=None, hypo=None, window=5, rupture_time=None, dt_s=None, c
     patch = first_ruptured(t_all)
     for sign in (+1, -1):
         r, t, idx = side_profile(fault.s, t_all, s_h, sign)
-        side = {"r": r, "t": t, "index": idx}
         lead = int(np.argmin(patch[idx])) if len(idx) and not patch[idx].all() else len(idx)
+        side = {"r": r, "t": t, "index": idx, "patch_end": lead}
         side.update(side_velocity(r, t, dt_s, window, c_R, c_s, c_p, patch=lead))
         side["transition"] = transition_distance(r, side["v"], c_s, window if min_nodes is None else min_nodes)
         out["sides"][sign] = side
@@ -401,6 +403,8 @@ def add_arguments(parser):
     parser.add_argument("--hypocentre", type=float, help="along-fault distance of the hypocentre in m "
                         "(default: middle of the first-ruptured nodes)")
     parser.add_argument("--window", type=int, default=5, help="nodes in the smoothing window (default 5)")
+    parser.add_argument("--static-friction", type=float, default=0.6,
+                        help="f_s of the fault, for the stress ratio ahead of the front (default 0.6)")
 
 
 def main(argv=None):
@@ -409,7 +413,7 @@ def main(argv=None):
     add_arguments(parser)
     parser.add_argument("--all", action="store_true", help="print every node, not about 15 per side")
     a = parser.parse_args(argv)
-    fault = load_fault(a.results, a.fault, series=False)
+    fault = load_fault(a.results, a.fault, series=True)
     sc = find_scales(a.results, fault.name, a.R0, a.scene)
     R0, c_s = sc["R0"], sc["c_s"]
     res = analyse(fault, R0, a.hypocentre, a.window, c_R=sc["c_R"], c_s=c_s, c_p=sc["c_p"])
@@ -444,7 +448,36 @@ def main(argv=None):
         reach = side["r"][-1] / R0 if len(side["r"]) else 0.0
         print(f"supershear transition ({label} side): " +
               (f"{d / R0:.2f} R0 ({d:.0f} m)" if d is not None else f"none (ruptured to {reach:.2f} R0)"))
+    print_transition_measures(fault, res, R0, c_s, a.static_friction)
     return res
+
+
+def print_transition_measures(fault, res, R0, c_s, static_friction):
+    """The two transition measures of transition_measures.py and the stress ratio ahead of the front."""
+    at = lambda d: f"{d / R0:.2f} R0 ({d:.0f} m)" if d is not None else "none"
+    has_series = fault.slip_rate is not None and len(fault.time) > 1
+    if has_series:
+        peaks = tm.peak_times(fault.time, fault.slip_rate)
+        min_drop = max(3 * fault.output_interval, 0.1 * R0 / c_s)
+        ratio = tm.peak_stress_ratio(fault.time, fault.shear_traction, fault.normal_traction, fault.rupture_time,
+                                     static_friction)
+    for sign, label in ((+1, "+"), (-1, "-")):
+        side = res["sides"][sign]
+        # The nucleation patch fails at once, by construction: only what ruptured later counts.
+        beyond = side["t"] > np.min(side["t"]) + 2 * max(res["dt_s"], 1e-9) if len(side["t"]) else slice(None)
+        front = tm.front_transition(side["r"][beyond], side["t"][beyond], c_s)
+        print(f"front faster than c_s over 1 km ({label} side): {at(front)}")
+        if not has_series:
+            continue
+        # The peak can only hand over to a supershear front once there is one.
+        after = beyond & (side["r"] >= front) if front is not None else np.zeros(len(side["r"]), bool)
+        handover = tm.peak_rate_handover(side["r"][after], side["t"][after], peaks[side["index"]][after], min_drop)
+        print(f"peak slip rate hands over to the leading front ({label} side): {at(handover)}")
+        for k in (10.0, 20.0, 30.0):
+            j = np.searchsorted(side["r"], k * R0)
+            if j < len(side["r"]):
+                print(f"peak shear stress / f_s sigma_n before the front at {label}{k:g} R0: "
+                      f"{ratio[side['index'][j]]:.4f}")
 
 
 if __name__ == "__main__":

@@ -11,6 +11,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 import rupture_analysis as ra  # noqa: E402
+import transition_measures as tm  # noqa: E402
 
 DS = 100.0  # grid spacing of the synthetic faults [m]
 DT = 0.005  # time step = sampling interval of the rupture time [s]
@@ -203,6 +204,55 @@ class Files(unittest.TestCase):
             self.assertEqual(loaded.name, "main")
             self.assertAlmostEqual(loaded.dt, DT)
             np.testing.assert_array_equal(loaded.rupture_time, fault.rupture_time)
+
+
+class TransitionMeasures(unittest.TestCase):
+    """The two transition measures and the stress ratio on synthetic fronts whose answers are known."""
+    C_S = 3333.3
+
+    def kinked_front(self, r0, v1, v2, ds=DS):
+        r = np.arange(0.0, 20000.0, ds)
+        return r, np.where(r < r0, r / v1, r0 / v1 + (r - r0) / v2)
+
+    def test_front_transition_of_a_kinked_front(self):
+        for r0, v1, v2 in ((6000.0, 2800.0, 5000.0), (9100.0, 3000.0, 5500.0), (4000.0, 2500.0, 3600.0)):
+            r, t = self.kinked_front(r0, v1, v2)
+            f = (1 / v1 - 1 / self.C_S) / (1 / v1 - 1 / v2)
+            expected = r0 - (1 - f) * 1000.0
+            found = tm.front_transition(r, t, self.C_S)
+            self.assertIsNotNone(found)
+            self.assertLessEqual(abs(found - expected), DS, (r0, v1, v2, found, expected))
+
+    def test_no_transition_below_cs(self):
+        r, t = self.kinked_front(6000.0, 2500.0, 3200.0)
+        self.assertIsNone(tm.front_transition(r, t, self.C_S))
+
+    def test_peak_rate_hands_over_where_the_daughter_front_takes_the_peak(self):
+        # A sub-Rayleigh front (v1) and, from r_d on, a supershear daughter ahead of it (v2) whose slip-rate peak
+        # grows linearly and overtakes the mother's (amplitude 1) at r_h.
+        v1, v2, r_d, r_h = 2800.0, 5200.0, 5000.0, 9000.0
+        r = np.arange(0.0, 20000.0, DS)
+        time = np.arange(0.0, 8.0, 0.002)
+        mother = r / v1
+        daughter = np.where(r < r_d, mother, r_d / v1 + (r - r_d) / v2)
+        amplitude = np.clip((r - r_d) / (r_h - r_d), 0.0, 2.0)
+        pulse = lambda centre: np.exp(-(((time[:, None] - centre[None, :]) / 0.05) ** 2))
+        rate = pulse(mother) + amplitude[None, :] * pulse(daughter) * (r > r_d)[None, :]
+        rupture = daughter - 0.05  # the leading front crosses the threshold just before its peak
+        found = tm.peak_rate_handover(r, rupture, tm.peak_times(time, rate), min_drop=0.2)
+        self.assertIsNotNone(found)
+        self.assertLessEqual(abs(found - r_h), 2 * DS, found)
+        # Without a daughter the peak never lags the front: no handover.
+        self.assertIsNone(tm.peak_rate_handover(r, mother - 0.05, tm.peak_times(time, pulse(mother)), 0.2))
+
+    def test_peak_stress_ratio_counts_only_before_the_rupture(self):
+        time = np.linspace(0.0, 2.0, 201)
+        normal = -30e6 * np.ones((len(time), 2))
+        shear = np.column_stack([np.minimum(10e6 + 4e6 * time, 17.4e6), 12e6 + 0 * time])
+        shear[time > 1.5, 0] = 6e6  # after the rupture at 1.5 s it drops: not counted
+        ratio = tm.peak_stress_ratio(time, shear, normal, np.array([1.5, -1.0]), 0.6)
+        self.assertAlmostEqual(ratio[0], (10e6 + 4e6 * time[time < 1.5][-1]) / 18e6, places=12)
+        self.assertAlmostEqual(ratio[1], 12e6 / 18e6, places=12)
 
 
 if __name__ == "__main__":

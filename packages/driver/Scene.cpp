@@ -86,6 +86,12 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
   integrator_ = std::make_unique<ExplicitIntegrator>(*mesh_, std::move(physics), registry_, material_, initialStress_);
 
   stable_ = integrator_->stableTimeStep();
+  if (!(std::isfinite(stable_.dt) && stable_.dt > 0.0)) {
+    std::ostringstream msg;
+    msg << "the stable time step is " << stable_.dt << " s (" << stable_.reason
+        << "): check the material (Density, Young's modulus) and the mesh";
+    throw InputError(msg.str());
+  }
   const auto& time = settings_.time;
   double dt = time.timeStep;
   if (dt == 0.0) {
@@ -95,12 +101,6 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
     std::ostringstream msg;
     msg << "'Time step' in Scene->Time = " << dt << " s exceeds the stable limit " << stable_.dt << " s ("
         << stable_.reason << "); use a smaller step, 0 for automatic, or set 'Force time step' to true";
-    throw InputError(msg.str());
-  }
-  if (!(std::isfinite(stable_.dt) && stable_.dt > 0.0)) {
-    std::ostringstream msg;
-    msg << "the stable time step is " << stable_.dt << " s (" << stable_.reason
-        << "): check the material (Density, Young's modulus) and the mesh";
     throw InputError(msg.str());
   }
   const double steps = std::ceil(time.endTime / dt - 1e-9);

@@ -23,10 +23,11 @@ std::string InterfaceFault::springBoundReason() const {
 }
 
 void InterfaceFault::addEnergy(const StepState& state, EnergyLedger& ledger) const {
-  // No cohesion: what the springs do not store is friction (the normal contact is elastic; its trapezoid-rule
-  // residue is counted with it, as the other fault methods do).
+  // No cohesion here: the law's dissipation is friction; what its time quadrature leaves over is an error,
+  // reported (and judged) as one, like the damage zone's.
   const interfaces::InterfaceEnergy e = interfaces_.energy(state);
-  ledger.add("fault friction", EnergyKind::Dissipated, e.friction + e.tensile + e.shear + e.residual);
+  ledger.add("fault friction", EnergyKind::Dissipated, e.friction + e.tensile + e.shear);
+  ledger.add("fault quadrature residual", EnergyKind::Residual, e.residual);
   ledger.add("fault penalty springs", EnergyKind::Stored, e.stored);
 }
 

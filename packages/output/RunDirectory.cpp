@@ -32,21 +32,6 @@ void check(const std::error_code& error, const std::string& action) {
   if (error) throw E("cannot " + action + ": " + error.message());
 }
 
-// A commit that was cut off between its two renames leaves the previous results in <final>.old (and maybe
-// nothing at <final>): put them back, or finish the clean-up if the new results had already arrived.
-void recoverInterruptedCommit(const std::string& finalPath) {
-  std::error_code error;
-  const std::string old = oldPath(finalPath);
-  if (!fs::exists(old, error)) return;
-  if (fs::exists(finalPath, error)) {
-    fs::remove_all(old, error);
-    check<InputError>(error, "remove " + old + " left by an interrupted run");
-  } else {
-    fs::rename(old, finalPath, error);
-    check<InputError>(error, "restore " + finalPath + " from " + old);
-  }
-}
-
 // Removes `path` only if it is one of Fracas' own directories (a no-op if absent).
 void removeOwnDirectory(const std::string& path, std::error_code& error) {
   const bool present = fs::exists(fs::symlink_status(path, error));
@@ -57,6 +42,21 @@ void removeOwnDirectory(const std::string& path, std::error_code& error) {
     return;
   }
   fs::remove_all(path, error);
+}
+
+// A commit that was cut off between its two renames leaves the previous results in <final>.old (and maybe
+// nothing at <final>): put them back, or finish the clean-up if the new results had already arrived.
+void recoverInterruptedCommit(const std::string& finalPath) {
+  std::error_code error;
+  const std::string old = oldPath(finalPath);
+  if (!fs::exists(old, error)) return;
+  if (fs::exists(finalPath, error)) {
+    removeOwnDirectory(old, error);
+    check<InputError>(error, "remove " + old + " left by an interrupted run");
+  } else {
+    fs::rename(old, finalPath, error);
+    check<InputError>(error, "restore " + finalPath + " from " + old);
+  }
 }
 
 }  // namespace

@@ -50,6 +50,28 @@ def write_scene(directory, name, text):
     return path
 
 
+def write_gmsh22(path, nodes, triangles, lines=None):
+    """A gmsh 2.2 ASCII mesh: nodes [(x, y)], triangles [(a, b, c)] (0-based, counter-clockwise) and named lines
+    {name: [(a, b), ...]} as 1-D physical groups (boundaries or fault lines)."""
+    lines = lines or {}
+    with open(path, "w") as f:
+        f.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n")
+        if lines:
+            f.write("$PhysicalNames\n%d\n" % len(lines))
+            for tag, name in enumerate(lines, start=1):
+                f.write(f'1 {tag} "{name}"\n')
+            f.write("$EndPhysicalNames\n")
+        f.write("$Nodes\n%d\n" % len(nodes))
+        for k, (x, y) in enumerate(nodes):
+            f.write(f"{k + 1} {x!r} {y!r} 0\n")
+        elements = [(1, tag, edge) for tag, name in enumerate(lines, start=1) for edge in lines[name]]
+        elements += [(2, len(lines) + 1, t) for t in triangles]
+        f.write("$EndNodes\n$Elements\n%d\n" % len(elements))
+        for k, (kind, tag, ids) in enumerate(elements):
+            f.write(f"{k + 1} {kind} 2 {tag} {tag} " + " ".join(str(i + 1) for i in ids) + "\n")
+        f.write("$EndElements\n")
+
+
 def snapshots(h5_path):
     """All snapshots of a results file: a list of (step, time, {field: array})."""
     out = []

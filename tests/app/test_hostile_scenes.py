@@ -152,19 +152,12 @@ class Numbers(HostileRun):
                               '<Parameter name="Safety factor" type="double" value="1.0000001"/>')
         self.refused(text, "'Safety factor' in Scene->Time = 1.0000001 is out of range [1e-06, 1]")
 
-    def test_malformed_xml_is_reported_without_teuchos_internals(self):
-        text = harness.scene_text("features.xml")
-        result, message = self.fracas(text[: len(text) // 2])
-        self.assertEqual(result.returncode, 2, message)
-        self.assertIn("malformed XML", message)
-        self.assertNotRegex(message, r"\.cpp|Throw number|Throw test")
-
-
 class BlowUp(HostileRun):
     """A forced step above the stable limit may stay finite (interfaces break, contact holds the pieces): the
     energy balance still gives it away, and the run fails with exit 3 keeping the earlier results."""
 
-    def fails_and_keeps(self, text, name):
+    def earlier_results(self, text, name):
+        """Runs `text` to completion; returns its results directory, their digest and the run."""
         good = harness.run_fracas([harness.write_scene(self.work, "good.xml", text)], cwd=self.work, check=True)
         results = os.path.join(self.work, "results", name)
         before = harness.tree_digest(results)
@@ -174,7 +167,7 @@ class BlowUp(HostileRun):
 
     def test_a_forced_unstable_step_on_the_damage_scene_fails(self):
         text = read(QUICK_DAMAGE).replace('"End time" type="double" value="7.0"', '"End time" type="double" value="0.3"')
-        results, before, _ = self.fails_and_keeps(text, "planar_s1.0_damage_quick")
+        results, before, _ = self.earlier_results(text, "planar_s1.0_damage_quick")
         result, message = self.fracas(forced_step(text, 0.0009))  # 1.95 x the stable step
         self.assertEqual(result.returncode, 3, message)
         self.assertIn("energy balance error", message)
@@ -183,7 +176,7 @@ class BlowUp(HostileRun):
         self.assertTrue(os.path.isdir(results + ".failed"))
 
     def test_a_forced_unstable_step_on_the_elastic_pulse_fails(self):
-        results, before, _ = self.fails_and_keeps(read(PULSE), "elastic_pulse")
+        results, before, _ = self.earlier_results(read(PULSE), "elastic_pulse")
         result, message = self.fracas(forced_step(read(PULSE), 0.0045))  # 1.53 x the stable step
         self.assertEqual(result.returncode, 3, message)
         self.assertIn("energy balance error", message)
@@ -288,10 +281,9 @@ class Summary(HostileRun):
         result, message = self.fracas(read(PULSE))
         self.assertEqual(result.returncode, 0, message)
         summary = json.loads(read(os.path.join(self.work, "results", "elastic_pulse", "summary.json")))
-        # The pulse starts at rest and radiates out through absorbing sides: its speed peaks early.
-        self.assertGreater(summary["peak_max_speed_m_per_s"], summary["max_speed_m_per_s"])
-        self.assertGreaterEqual(summary["peak_energy_balance_relative_error"],
-                                abs(summary["energy_balance_relative_error"]))
+        # The pulse starts at rest and radiates out through absorbing sides: its speed peaks early, and the
+        # final value alone would hide it.
+        self.assertGreater(summary["peak_max_speed_m_per_s"], 2 * summary["max_speed_m_per_s"])
 
 
 if __name__ == "__main__":

@@ -40,7 +40,8 @@ class InputErrorCase(unittest.TestCase):
 class BadInput(InputErrorCase):
     def test_malformed_xml(self):
         text = harness.scene_text("features.xml").replace("</ParameterList>\n</ParameterList>", "</ParameterList>")
-        self.refused(text[: len(text) // 2], "malformed XML")
+        message = self.refused(text[: len(text) // 2], "malformed XML")
+        self.assertNotRegex(message, r"\.cpp|Throw number|Throw test", "Teuchos internals in the message")
 
     def test_unknown_parameter_is_named_with_its_sublist_and_a_suggestion(self):
         text = harness.scene_text("features.xml").replace('name="Poisson', 'name="Poison')

@@ -24,39 +24,20 @@ def symmetric_mesh(path, centre, h):
     xs = centre + (np.arange(-half_columns, half_columns) + 0.5) * h
     ys = np.arange(-half_rows, half_rows + 1) * h
     nx, ny = len(xs), len(ys)
-    node = lambda i, j: j * nx + i + 1
-    triangles, lines = [], []
+    node = lambda i, j: j * nx + i
+    triangles = []
     for j in range(ny - 1):
         for i in range(nx - 1):
             a, b, c, d = node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)
             triangles += [(a, b, c), (a, c, d)]
     fault_tip = (round(15000 / h) + 0.5) * h
-    for i in range(nx - 1):
-        if abs(xs[i] - centre) <= fault_tip and abs(xs[i + 1] - centre) <= fault_tip:
-            lines.append((5, node(i, half_rows), node(i + 1, half_rows)))
-        lines.append((3, node(i, 0), node(i + 1, 0)))
-        lines.append((4, node(i, ny - 1), node(i + 1, ny - 1)))
-    for j in range(ny - 1):
-        lines.append((1, node(0, j), node(0, j + 1)))
-        lines.append((2, node(nx - 1, j), node(nx - 1, j + 1)))
-    names = {1: "left", 2: "right", 3: "bottom", 4: "top", 5: "fault", 6: "domain"}
-    with open(path, "w") as f:
-        f.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n%d\n" % len(names))
-        for tag, name in names.items():
-            f.write(f'{1 if tag < 6 else 2} {tag} "{name}"\n')
-        f.write("$EndPhysicalNames\n$Nodes\n%d\n" % (nx * ny))
-        for j in range(ny):
-            for i in range(nx):
-                f.write(f"{node(i, j)} {xs[i]!r} {ys[j]!r} 0\n")
-        f.write("$EndNodes\n$Elements\n%d\n" % (len(lines) + len(triangles)))
-        k = 0
-        for tag, a, b in lines:
-            k += 1
-            f.write(f"{k} 1 2 {tag} {tag} {a} {b}\n")
-        for a, b, c in triangles:
-            k += 1
-            f.write(f"{k} 2 2 6 6 {a} {b} {c}\n")
-        f.write("$EndElements\n")
+    lines = {"left": [(node(0, j), node(0, j + 1)) for j in range(ny - 1)],
+             "right": [(node(nx - 1, j), node(nx - 1, j + 1)) for j in range(ny - 1)],
+             "bottom": [(node(i, 0), node(i + 1, 0)) for i in range(nx - 1)],
+             "top": [(node(i, ny - 1), node(i + 1, ny - 1)) for i in range(nx - 1)],
+             "fault": [(node(i, half_rows), node(i + 1, half_rows)) for i in range(nx - 1)
+                       if abs(xs[i] - centre) <= fault_tip and abs(xs[i + 1] - centre) <= fault_tip]}
+    harness.write_gmsh22(path, [(x, y) for y in ys for x in xs], triangles, lines)
 
 
 SCENE = """<ParameterList name="Scene">

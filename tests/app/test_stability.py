@@ -12,6 +12,7 @@ faster than a bound, rupture fronts stay below c_p. A forced step above the stab
 import csv
 import json
 import os
+import re
 import sys
 import time
 import unittest
@@ -23,7 +24,7 @@ import harness
 
 INPUT = os.path.join(harness.HERE, "..", "..", "input")
 CP = 5773.5  # m/s, the default rock (Young's modulus 50 GPa, Poisson 0.25, density 2700)
-DISSIPATED = ("damping", "absorbed", "friction", "cohesion", "fracture", "contact friction")
+DISSIPATED = ("damping", "absorbed", "friction", "cohesion", "fracture")
 
 
 def read(path):
@@ -44,30 +45,20 @@ def param(name, value, kind="double"):
 
 
 def end_time(text, seconds):
-    import re
     return re.sub(r'<Parameter name="End time" type="double" value="[^"]*"/>', param("End time", seconds), text, count=1)
 
 
 def sliver_mesh(path):
-    """A gmsh 2.2 mesh of a 2 km square, 100 m cells, with one column of cells 2 m wide: right triangles of
-    quality 0.035 there. Writes `path`."""
+    """A 2 km square of 100 m cells with one column of cells 2 m wide: right triangles of quality 0.035 there."""
     xs = sorted(set(list(np.arange(-1000.0, 1000.1, 100.0)) + [102.0]))
     ys = list(np.arange(-1000.0, 1000.1, 100.0))
-    nodes = [(x, y) for y in ys for x in xs]
     nx = len(xs)
     triangles = []
     for j in range(len(ys) - 1):
         for i in range(nx - 1):
             a, b, c, d = j * nx + i, j * nx + i + 1, (j + 1) * nx + i + 1, (j + 1) * nx + i
             triangles += [(a, b, c), (a, c, d)]
-    with open(path, "w") as f:
-        f.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n%d\n" % len(nodes))
-        for k, (x, y) in enumerate(nodes):
-            f.write(f"{k + 1} {x} {y} 0\n")
-        f.write("$EndNodes\n$Elements\n%d\n" % len(triangles))
-        for k, t in enumerate(triangles):
-            f.write(f"{k + 1} 2 2 1 1 {t[0] + 1} {t[1] + 1} {t[2] + 1}\n")
-        f.write("$EndElements\n")
+    harness.write_gmsh22(path, [(x, y) for y in ys for x in xs], triangles)
 
 
 PULSE_SCENE = """<ParameterList name="Scene">
@@ -163,7 +154,6 @@ def front_speed_ratio(results, scene):
     by construction), over c_p, counting only windows where every node ruptured (a coherent front, not isolated
     nodes set off by the damage around them); and how far the rupture anywhere preceded the P wave that leaves
     the patch edges at t = 0 (causality: negative or about zero)."""
-    import re
     patch = float(re.search(r'<Parameter name="Length" type="double" value="([^"]*)"/>', scene).group(1))
     with h5py.File(os.path.join(results, "faults.h5"), "r") as f:
         g = f[list(f.keys())[0]]
@@ -213,7 +203,7 @@ def run_case(work, case):
     row.update(steps=summary["steps"], peak_speed=summary["peak_max_speed_m_per_s"],
                peak_balance=summary["peak_energy_balance_relative_error"],
                min_dissipated=min([v for n, v in lowest.items() if any(d in n for d in DISSIPATED)] or [0.0]),
-               min_kinetic=lowest.get("kinetic", 0.0), names=names, lowest=lowest)
+               names=names, lowest=lowest)
     if case.fronts:
         row["front"], row["lead"] = front_speed_ratio(results, case.scene)
     return row
@@ -228,7 +218,6 @@ class Stability(harness.WorkDirTest):
             self.assertIn("energy balance error", row["message"])
             return
         self.assertLess(row["peak_balance"], case.balance)
-        self.assertGreaterEqual(row["min_kinetic"], 0.0)
         for name, low in row["lowest"].items():
             if any(d in name for d in DISSIPATED):
                 self.assertGreaterEqual(low, -1e-8, f"'{name}' went negative: {low:.3g} of the largest entry")

@@ -4,6 +4,8 @@
 #include "SceneText.hpp"
 #include "interfaces/DamageZoneModule.hpp"
 
+#include "ModuleOf.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,10 +17,8 @@ using test::text;
 
 namespace {
 
-const interfaces::DamageZoneModule& zoneOf(driver::Scene& scene) {
-  for (const auto& m : scene.integrator().modules())
-    if (auto* z = dynamic_cast<const interfaces::DamageZoneModule*>(m.get())) return *z;
-  throw std::logic_error("the scene has no damage zone");
+const interfaces::DamageZoneModule& zoneOf(const driver::Scene& scene) {
+  return test::moduleOf<interfaces::DamageZoneModule>(scene);
 }
 
 // Steps until some interface starts to weaken (or the end) and returns that time, -1 if none did.

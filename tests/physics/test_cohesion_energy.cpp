@@ -8,6 +8,8 @@
 #include "driver/EnergyLog.hpp"
 #include "interfaces/DamageZoneModule.hpp"
 
+#include "ModuleOf.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,10 +24,8 @@ using test::text;
 
 namespace {
 
-const interfaces::DamageZoneModule& zoneOf(driver::Scene& scene) {
-  for (const auto& m : scene.integrator().modules())
-    if (auto* z = dynamic_cast<const interfaces::DamageZoneModule*>(m.get())) return *z;
-  throw std::logic_error("the scene has no damage zone");
+const interfaces::DamageZoneModule& zoneOf(const driver::Scene& scene) {
+  return test::moduleOf<interfaces::DamageZoneModule>(scene);
 }
 
 // Runs the scene to its end and checks every interface against its bound and the ledger against the sums.

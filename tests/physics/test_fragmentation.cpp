@@ -11,6 +11,8 @@
 #include "driver/EnergyLog.hpp"
 #include "interfaces/DamageZoneModule.hpp"
 
+#include "ModuleOf.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,11 +52,7 @@ void fragment(bool search) {
   const double prestress =
       (1.0 + nu) / (2.0 * E) * (sxx * sxx + syy * syy - nu * (sxx + syy) * (sxx + syy)) * size * size;
   const double available = start.value("kinetic") + start.value("strain") + prestress;
-  const auto& zone = [&]() -> const interfaces::DamageZoneModule& {
-    for (const auto& m : integrator.modules())
-      if (auto* z = dynamic_cast<const interfaces::DamageZoneModule*>(m.get())) return *z;
-    throw std::logic_error("no damage zone");
-  }();
+  const auto& zone = test::moduleOf<interfaces::DamageZoneModule>(*scene);
   const contact::ContactModule* contact = nullptr;
   for (const auto& m : integrator.modules())
     if (auto* c = dynamic_cast<const contact::ContactModule*>(m.get())) contact = c;

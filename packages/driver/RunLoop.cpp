@@ -2,6 +2,7 @@
 
 #include "driver/EnergyLog.hpp"
 #include "driver/StopRequest.hpp"
+#include "faults/CausalityGuard.hpp"
 #include "fracas/Backend.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Version.hpp"
@@ -81,6 +82,17 @@ void writeSummary(const std::string& path, const Scene& scene, double wallSecond
       << "}\n";
 }
 
+// The scene's faults, watched for fronts that outrun the P wave.
+faults::CausalityGuard causalityGuard(Scene& scene) {
+  std::vector<const faults::FaultModule*> faultModules;
+  bool pulse = false;
+  for (const auto& m : scene.integrator().modules()) {
+    if (const auto* f = dynamic_cast<const faults::FaultModule*>(m.get())) faultModules.push_back(f);
+    pulse = pulse || m->disturbsEverywhere();
+  }
+  return faults::CausalityGuard(faultModules, scene.material().pWaveSpeed(), scene.integrator().timeStep(), pulse);
+}
+
 }  // namespace
 
 RunOutcome runScene(Scene& scene, const RunOptions& options) {
@@ -141,6 +153,8 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     // Judged at least this often, whatever the energy rows' interval: a blow-up's peak may fall between rows.
     constexpr long balanceCheckEvery = 100;
 
+    faults::CausalityGuard causality = causalityGuard(scene);
+
     installStopHandlers();  // the app installs them earlier; a host application may not have
     const auto start = Clock::now();
     auto lastProgress = start;
@@ -159,6 +173,7 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
       }
       if (snapshot) writer.writeSnapshot(s, integrator.time());
       for (const auto& m : integrator.modules()) m->writeOutput(integrator.currentState(), s, last);
+      causality.check(comm);
       const bool energyRow = s % energyEvery == 0 || last;
       if (energyRow || s % balanceCheckEvery == 0) {
         const EnergyLedger energy = integrator.energy();

@@ -25,6 +25,7 @@ class GaussianPulseModule : public Module {
   std::string name() const override { return "initial pulse"; }
   void setup(const SetupContext& context) override { mesh_ = &context.mesh; }
   void initialize(NodalView displacementOwned, NodalView velocityOwned) override;
+  bool disturbsEverywhere() const override { return true; }
   void addForces(const StepState&, NodalView) override {}
 
  private:

@@ -120,6 +120,10 @@ std::vector<std::pair<std::string, std::string>> derivedQuantities(const FaultSp
   if (perR0 < 5.0)
     d.push_back({"  WARNING", "only " + number(perR0, "") + " elements resolve R0 (below 5): results will be "
                                                                  "mesh-dependent"});
+  if (perR0 < 0.3)
+    d.push_back({"  WARNING", "R0 below a third of an element: the front speed is set by the mesh, not by Dc "
+                              "(measured up to 1.08 c_p over 2 km at R0 / ds = 0.01, docs/stability.md); a front "
+                              "that beats the P wave from the nucleation patch stops the run"});
   return d;
 }
 

@@ -18,8 +18,17 @@ void FaultModule::writeOutput(const StepState& state, long step, bool last) {
   if (step % recordEvery_ != 0 && !last) return;
   std::vector<double> values, rupture;
   rootRecord(state, values, rupture);
+  ++recordsTaken_;
   if (mesh_->rank() != 0) return;
   recorder_->append(step, state.time, values, rupture);
+  latestRupture_ = std::move(rupture);
+}
+
+std::vector<std::array<double, 2>> FaultModule::nucleationPoints() const {
+  std::vector<std::array<double, 2>> points;
+  for (size_t k = 0; k < nodes_.size(); ++k)
+    if (peakFriction_[k] < spec_.staticFriction) points.push_back(nodes_[k].position);
+  return points;
 }
 
 void FaultModule::rootRecord(const StepState& state, std::vector<double>& values, std::vector<double>& rupture) const {

@@ -36,6 +36,13 @@ class FaultModule : public Module {
   // gathers ownedDiagnostics() from the plus nodes.
   virtual void rootRecord(const StepState& state, std::vector<double>& values, std::vector<double>& rupture) const;
 
+  // On rank 0, the rupture times (-1 before) of the points at the latest record (empty elsewhere); on every rank,
+  // how many records this run has taken, so a reader sees whether they are new.
+  const std::vector<double>& latestRuptureTimes() const { return latestRupture_; }
+  long recordsTaken() const { return recordsTaken_; }
+  // The points inside the nucleation patch (their peak friction lowered): where the rupture starts at t = 0.
+  std::vector<std::array<double, 2>> nucleationPoints() const;
+
  protected:
   FaultSpec spec_;
   std::vector<FaultNode> nodes_;
@@ -46,6 +53,8 @@ class FaultModule : public Module {
  private:
   std::unique_ptr<FaultRecorder> recorder_;
   long recordEvery_ = 0;
+  std::vector<double> latestRupture_;
+  long recordsTaken_ = 0;
 };
 
 }  // namespace fracas::faults

@@ -69,6 +69,9 @@ class Module {
 
   // Initial conditions on owned nodes (before the first force evaluation).
   virtual void initialize(NodalView displacementOwned, NodalView velocityOwned) {}
+  // True when those initial conditions set waves off everywhere at once (a pulse): then no point of the scene
+  // is at rest until a wave from a nucleation patch reaches it (see faults::CausalityGuard).
+  virtual bool disturbsEverywhere() const { return false; }
 
   // Adds this module's forces on owned nodes (dashpot forces excluded: see addNodalDamping).
   virtual void addForces(const StepState& state, NodalView forceOwned) = 0;

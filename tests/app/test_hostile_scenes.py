@@ -154,7 +154,8 @@ class Numbers(HostileRun):
 
 class BlowUp(HostileRun):
     """A forced step above the stable limit may stay finite (interfaces break, contact holds the pieces): the
-    energy balance still gives it away, and the run fails with exit 3 keeping the earlier results."""
+    energy balance, or a fault slipping before any wave reached it, still gives it away, and the run fails with
+    exit 3 keeping the earlier results."""
 
     def earlier_results(self, text, name):
         """Runs `text` to completion; returns its results directory, their digest and the run."""
@@ -170,8 +171,10 @@ class BlowUp(HostileRun):
         results, before, _ = self.earlier_results(text, "planar_s1.0_damage_quick")
         result, message = self.fracas(forced_step(text, 0.0009))  # 1.95 x the stable step
         self.assertEqual(result.returncode, 3, message)
-        self.assertIn("energy balance error", message)
-        self.assertIn("'Balance tolerance'", message)
+        # The blow-up sets the whole fault slipping within 20 steps: the causality guard (nothing ruptures before
+        # the P wave from the patch) sees it first, the energy balance soon after (the elastic pulse below has
+        # no fault, so it tests the balance alone).
+        self.assertRegex(message, r"energy balance error.*'Balance tolerance'|before the P wave from the nucleation")
         self.assertEqual(harness.tree_digest(results), before, "earlier results were touched")
         self.assertTrue(os.path.isdir(results + ".failed"))
 

@@ -93,13 +93,13 @@ def damage_everywhere(cohesion, tensile, gi, gii, contact):
 
 class Case:
     """A scene and its bounds: the peak balance error, whether rupture fronts are measured against c_p, the
-    largest growth of the balance error between the first and the last tenth of the run (drift), and whether
-    the case is a known defect (`known`, the reason: the test is then an expected failure)."""
+    largest growth of the balance error between the first and the last tenth of the run (drift) and what a run that
+    must fail says (`refusal`, a regular expression)."""
 
     def __init__(self, name, what, scene, exit_code=0, balance=0.02, fronts=False, files=None, drift=None,
-                 known=None):
-        self.name, self.what, self.scene, self.exit_code = name, what, scene, exit_code
-        self.balance, self.fronts, self.files, self.drift, self.known = balance, fronts, files or [], drift, known
+                 refusal="energy balance error"):
+        self.name, self.what, self.scene, self.exit_code, self.refusal = name, what, scene, exit_code, refusal
+        self.balance, self.fronts, self.files, self.drift = balance, fronts, files or [], drift
 
 
 def cases():
@@ -129,10 +129,12 @@ def cases():
              quick.replace(param("S ratio", "1.0"), param("S ratio", 0.3)), fronts=True),
         Case("brink_0.99", "quick S = 1.0 damage scene with closeness to failure 0.99, 3 s",
              damage3.replace(param("Closeness to failure", 0.45), param("Closeness to failure", 0.99)), fronts=True),
-        Case("dc_1e-4_fault", "quick S = 1.0 damage scene, the fault (inside the zone) with D_c = 1e-4 m, 4500 x "
-             "below the resolved 0.45 m, 3 s",
-             damage3.replace(param("Dc", 0.45), param("Dc", 1e-4)), fronts=True,
-             known="the fault's front runs at 1.24 c_p (cause not established, docs/stability.md)"),
+        Case("dc_0.03_fault", "quick S = 1.0 damage scene, the fault (inside the zone) with D_c = 0.03 m, 15 x "
+             "below the resolved 0.45 m (R0 / ds = 0.35), 3 s",
+             damage3.replace(param("Dc", 0.45), param("Dc", 0.03)), fronts=True),
+        Case("dc_1e-4_fault", "the same with D_c = 1e-4 m (R0 / ds = 0.001): its front outruns c_p, which must "
+             "stop the run", damage3.replace(param("Dc", 0.45), param("Dc", 1e-4)), exit_code=3,
+             refusal="before the P wave from the nucleation patch could reach it"),
         Case("dc_1e-4_zone", "quick S = 1.0 damage scene with the zone's D_c = 1e-4 m, 3 s",
              add(damage3, law, param("Dc", 1e-4)), fronts=True),
         Case("everywhere_contact", "damage everywhere with the contact search, a 0.5 m pulse of width 250 m "
@@ -145,7 +147,7 @@ def cases():
              drift=1e-3),
         Case("forced_step", "quick S = 1.0 damage scene forced to 1.95 x the stable step",
              add(end_time(damage, 0.3), "Time", param("Time step", 0.0009) + param("Force time step", "true", "bool")),
-             exit_code=3),
+             exit_code=3, refusal="energy balance error|before the P wave"),
     ]
 
 
@@ -215,7 +217,7 @@ class Stability(harness.WorkDirTest):
         print(row, file=sys.stderr)
         self.assertEqual(row["exit"], case.exit_code, row["message"])
         if case.exit_code != 0:
-            self.assertIn("energy balance error", row["message"])
+            self.assertRegex(row["message"], case.refusal)
             return
         self.assertLess(row["peak_balance"], case.balance)
         for name, low in row["lowest"].items():
@@ -232,8 +234,7 @@ class Stability(harness.WorkDirTest):
 
 
 def _test(case):
-    test = lambda self: self.check(case)
-    return unittest.expectedFailure(test) if case.known else test
+    return lambda self: self.check(case)
 
 
 for _case in cases():

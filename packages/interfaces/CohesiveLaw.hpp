@@ -81,13 +81,13 @@ struct CohesiveTraction {
   double shear;   // along the slip direction's sign
 };
 
-// Cohesive tractions for opening `opening` (> 0 opens) and slip `slip` of an interface of size h; updates D.
-KOKKOS_INLINE_FUNCTION CohesiveTraction cohesiveTraction(const CohesiveParameters& p, double h, double opening,
-                                                         double slip, CohesiveState& state) {
-  const CohesiveMode I = tensileMode(p, h), II = shearMode(p, h);
+// Cohesive tractions for opening `opening` (> 0 opens) and slip `slip` of an interface whose modes are I and II
+// (tensileMode, shearMode of its size h: an interface's constants, computed once); updates D.
+KOKKOS_INLINE_FUNCTION CohesiveTraction cohesiveTraction(const CohesiveMode& I, const CohesiveMode& II,
+                                                         double opening, double slip, CohesiveState& state) {
   const double magnitude = slip < 0.0 ? -slip : slip;
   const double dI = modeDamage(I, opening), dII = modeDamage(II, magnitude);
-  const double d = Kokkos::Experimental::sqrt(dI * dI + dII * dII);
+  const double d = dI == 0.0 && dII == 0.0 ? 0.0 : Kokkos::Experimental::sqrt(dI * dI + dII * dII);
   if (d > state.damage && state.damage < 1.0) {
     state.damage = d < 1.0 ? d : 1.0;
     state.damageType = dI / d;
@@ -98,6 +98,11 @@ KOKKOS_INLINE_FUNCTION CohesiveTraction cohesiveTraction(const CohesiveParameter
   const double shear = remaining * II.strength * cohesiveShape(magnitude / II.elastic);
   t.shear = slip < 0.0 ? -shear : shear;
   return t;
+}
+// The same for an interface of size h.
+KOKKOS_INLINE_FUNCTION CohesiveTraction cohesiveTraction(const CohesiveParameters& p, double h, double opening,
+                                                         double slip, CohesiveState& state) {
+  return cohesiveTraction(tensileMode(p, h), shearMode(p, h), opening, slip, state);
 }
 
 struct CohesiveEnergy {
@@ -148,13 +153,13 @@ struct CohesivePath {
 // energy of the curve beyond D = 1 or inside the surface is never counted, so the result is non-negative and,
 // over a whole history, at most G_iC (psi0_i <= 2/3 C_i delta_i^{c,e} + 2 (G_iC - 2/3 C_i delta_i^{c,e}) D on
 // the surface, linear in D) or the elastic branch where that exceeds G_iC.
-KOKKOS_INLINE_FUNCTION CohesiveEnergy cohesiveDissipation(const CohesiveParameters& p, double h, double opening0,
-                                                          double slip0, double opening1, double slip1, double before,
-                                                          double after) {
+KOKKOS_INLINE_FUNCTION CohesiveEnergy cohesiveDissipation(const CohesiveMode& I, const CohesiveMode& II,
+                                                          double opening0, double slip0, double opening1,
+                                                          double slip1, double before, double after) {
   CohesiveEnergy e;
   const double dD = after - before;
   if (!(dD > 0.0)) return e;
-  const CohesivePath path{tensileMode(p, h), shearMode(p, h), opening0, slip0, opening1, slip1};
+  const CohesivePath path{I, II, opening0, slip0, opening1, slip1};
   // An undamaged end enters where the path leaves the elastic range, not where it started.
   const double enter = before > 0.0 && path.damage(0.0) >= before ? 0.0 : path.firstBeyond(before, false);
   const double leave = path.damage(1.0) > after || after >= 1.0 ? path.firstBeyond(after, true) : 1.0;
@@ -162,6 +167,12 @@ KOKKOS_INLINE_FUNCTION CohesiveEnergy cohesiveDissipation(const CohesiveParamete
   e.normal = 0.5 * (a.normal + b.normal) * dD;
   e.shear = 0.5 * (a.shear + b.shear) * dD;
   return e;
+}
+// The same for an interface of size h.
+KOKKOS_INLINE_FUNCTION CohesiveEnergy cohesiveDissipation(const CohesiveParameters& p, double h, double opening0,
+                                                          double slip0, double opening1, double slip1, double before,
+                                                          double after) {
+  return cohesiveDissipation(tensileMode(p, h), shearMode(p, h), opening0, slip0, opening1, slip1, before, after);
 }
 
 // Contact pressure (positive) for an interpenetration -opening > 0.
@@ -174,15 +185,15 @@ KOKKOS_INLINE_FUNCTION double frictionCoefficient(const FrictionParameters& p, d
   return p.staticFriction - (p.staticFriction - p.dynamicFriction) * w;
 }
 
-// Friction traction resisting the slip (same sign convention as the slip) under contact pressure `pressure`.
-// What it dissipates is |traction| times the growth of state.path.
-KOKKOS_INLINE_FUNCTION double frictionTraction(const FrictionParameters& p, double h, double slip, double pressure,
-                                               FrictionState& state) {
+// Friction traction resisting the slip (same sign convention as the slip) under contact pressure `pressure`,
+// for a spring of `stiffness` p^f / h; `strength` returns the strength mu(path) p it started from. What it
+// dissipates is |traction| times the growth of state.path.
+KOKKOS_INLINE_FUNCTION double frictionTraction(const FrictionParameters& p, double stiffness, double slip,
+                                               double pressure, FrictionState& state, double& strength) {
   const double increment = slip - state.lastSlip;
   state.lastSlip = slip;
-  const double stiffness = p.penalty / h;
   const double trial = stiffness * (state.stick + increment);
-  const double strength = frictionCoefficient(p, state.path) * (pressure > 0.0 ? pressure : 0.0);
+  strength = frictionCoefficient(p, state.path) * (pressure > 0.0 ? pressure : 0.0);
   if ((trial < 0.0 ? -trial : trial) <= strength) {
     state.stick += increment;
     return trial;
@@ -195,19 +206,30 @@ KOKKOS_INLINE_FUNCTION double frictionTraction(const FrictionParameters& p, doub
   state.stick = newStick;
   return frictionCoefficient(p, state.path) * (pressure > 0.0 ? pressure : 0.0) * (trial < 0.0 ? -1.0 : 1.0);
 }
+// The same for an interface of size h.
+KOKKOS_INLINE_FUNCTION double frictionTraction(const FrictionParameters& p, double h, double slip, double pressure,
+                                               FrictionState& state) {
+  double strength;
+  return frictionTraction(p, p.penalty / h, slip, pressure, state, strength);
+}
 
 // What friction dissipated in one evaluation [J/m^2]: the slip path it added times the mean of the traction
 // where sliding began and where it ended (trapezoidal in the path, as the work is in the slip). Sliding begins
 // at the strength mu(path0) p, or at the previous traction where that was higher in the same direction (the
 // pressure or mu fell: the spring lets go of the difference as slip).
-KOKKOS_INLINE_FUNCTION double frictionHeat(const FrictionParameters& p, double path0, double path1,
-                                           double previousTraction, double traction, double pressure) {
+// `strength` is mu(path0) p, as frictionTraction returns it.
+KOKKOS_INLINE_FUNCTION double frictionHeat(double strength, double path0, double path1, double previousTraction,
+                                           double traction) {
   const double slid = path1 - path0;
   if (!(slid > 0.0)) return 0.0;
-  const double strength = frictionCoefficient(p, path0) * (pressure > 0.0 ? pressure : 0.0);
   const double before = previousTraction * traction >= 0.0 ? Kokkos::Experimental::fabs(previousTraction) : 0.0;
   const double start = before > strength ? before : strength;
   return 0.5 * (start + Kokkos::Experimental::fabs(traction)) * slid;
+}
+KOKKOS_INLINE_FUNCTION double frictionHeat(const FrictionParameters& p, double path0, double path1,
+                                           double previousTraction, double traction, double pressure) {
+  return frictionHeat(frictionCoefficient(p, path0) * (pressure > 0.0 ? pressure : 0.0), path0, path1,
+                      previousTraction, traction);
 }
 
 }  // namespace fracas::interfaces

@@ -24,6 +24,21 @@ enum EndField : int {
 // Per interface state: first time an end weakened (D > 0), first time both ends were broken (D = 1).
 enum InterfaceField : int { kWeakeningTime, kBreakTime, kNumInterfaceFields };
 
+// What the law of an interface needs that depends only on its size: computed once at set-up, by the same
+// expressions the law would evaluate every step (so the results are the same to the bit).
+enum InterfaceConstant : int {
+  kElasticI, kSofteningI, kElasticII, kSofteningII, kFrictionStiffness, kNumInterfaceConstants
+};
+KOKKOS_INLINE_FUNCTION void interfaceConstants(const InterfaceLaw& L, double h, double pf,
+                                               double c[kNumInterfaceConstants]) {
+  const CohesiveMode I = tensileMode(L.cohesion, h), II = shearMode(L.cohesion, h);
+  c[kElasticI] = I.elastic;
+  c[kSofteningI] = I.softening;
+  c[kElasticII] = II.elastic;
+  c[kSofteningII] = II.softening;
+  c[kFrictionStiffness] = pf / h;
+}
+
 // The interfaces' view of the deformed mesh.
 template <class MemSpace, class DisplacementView>
 struct Geometry {
@@ -74,6 +89,7 @@ struct InterfaceForceKernel {
   Kokkos::View<int*, MemSpace> law;               // per interface: index into table
   Kokkos::View<InterfaceLaw*, MemSpace> table;
   Kokkos::View<double*, MemSpace> length, pf;      // h [m], p^f [Pa]
+  Kokkos::View<double* [kNumInterfaceConstants], MemSpace> constants;  // interfaceConstants of each
   Kokkos::View<double* [2], MemSpace> fs, handover;  // per end: f_s, hand-over radius [m] (0: never)
   Kokkos::View<double**, MemSpace> s;              // (2 i + k, EndField)
   Kokkos::View<double**, MemSpace> times;          // (i, InterfaceField)
@@ -85,6 +101,8 @@ struct InterfaceForceKernel {
     geo.frame(i, nrm, tan);
     const InterfaceLaw L = table(law(i));
     const double h = length(i), w = 0.5 * h;
+    const CohesiveMode I{L.cohesion.tensileStrength, constants(i, kElasticI), constants(i, kSofteningI)};
+    const CohesiveMode II{L.cohesion.cohesion, constants(i, kElasticII), constants(i, kSofteningII)};
     bool broken = true;
     for (int k = 0; k < 2; ++k) {
       const int q = 2 * i + k;
@@ -95,20 +113,28 @@ struct InterfaceForceKernel {
       CohesiveTraction c{0.0, 0.0};
       if (L.cohesive && !released) {
         const double before = cs.damage;
-        c = cohesiveTraction(L.cohesion, h, opening, slip, cs);
+        c = cohesiveTraction(I, II, opening, slip, cs);
         // The law's own dissipation, psi0 dD: what breaking costs, whatever the quadrature of the work.
-        const CohesiveEnergy d = cohesiveDissipation(L.cohesion, h, s(q, kLastOpening), s(q, kLastSlip), opening,
-                                                     slip, before, cs.damage);
-        s(q, kDissipatedTensile) += w * d.normal;
-        s(q, kDissipatedShear) += w * d.shear;
+        if (cs.damage > before) {
+          const CohesiveEnergy d =
+              cohesiveDissipation(I, II, s(q, kLastOpening), s(q, kLastSlip), opening, slip, before, cs.damage);
+          s(q, kDissipatedTensile) += w * d.normal;
+          s(q, kDissipatedShear) += w * d.shear;
+          s(q, kDamage) = cs.damage;
+          s(q, kDamageType) = cs.damageType;
+        }
       }
       const double p = released ? 0.0 : contactPressure(L.cohesion.penalty, h, opening);
       const FrictionParameters fp{fs(i, k), L.dynamicFriction, L.criticalSlip, pf(i)};
-      const double previousSlip = s(q, kLastSlip);
-      FrictionState fst{released ? 0.0 : s(q, kStick), s(q, kPath), previousSlip};
-      const double friction = released ? 0.0 : frictionTraction(fp, h, slip, p, fst);
-      s(q, kDissipatedFriction) +=
-          w * frictionHeat(fp, s(q, kPath), fst.path, s(q, kLastFriction), friction, released ? 0.0 : p);
+      const double previousSlip = s(q, kLastSlip), path0 = s(q, kPath);
+      FrictionState fst{released ? 0.0 : s(q, kStick), path0, previousSlip};
+      double strength = 0.0;
+      const double friction =
+          released ? 0.0 : frictionTraction(fp, constants(i, kFrictionStiffness), slip, p, fst, strength);
+      if (fst.path > path0) {
+        s(q, kDissipatedFriction) += w * frictionHeat(strength, path0, fst.path, s(q, kLastFriction), friction);
+        s(q, kPath) = fst.path;
+      }
       const double sigma = c.normal - p;
       const double dSlip = slip - previousSlip, dOpening = opening - s(q, kLastOpening);
       s(q, kWorkNormal) += w * 0.5 * (s(q, kLastNormal) + sigma) * dOpening;
@@ -117,10 +143,7 @@ struct InterfaceForceKernel {
       const double rate = dt > 0.0 ? dSlip / dt : 0.0;
       s(q, kSlipRate) = rate;
       if (s(q, kRuptureTime) < 0.0 && Kokkos::Experimental::fabs(rate) > threshold) s(q, kRuptureTime) = time;
-      s(q, kDamage) = cs.damage;
-      s(q, kDamageType) = cs.damageType;
       s(q, kStick) = fst.stick;
-      s(q, kPath) = fst.path;
       s(q, kLastSlip) = slip;
       s(q, kLastOpening) = opening;
       s(q, kLastNormal) = sigma;

@@ -201,6 +201,17 @@ void InterfaceSet::setup(const SetupContext& context) {
     Kokkos::deep_copy(staticFriction_, h);
   }
   length_ = hostFilled<RealView>("interface length", n, [&](size_t i) { return edgeLength(localToGlobal_[i]); });
+  constants_ = Kokkos::View<double* [kNumInterfaceConstants], MemSpace>("interface constants", n);
+  {
+    auto c = Kokkos::create_mirror_view(constants_);
+    for (size_t i = 0; i < n; ++i) {
+      const auto& in = inputs_[localToGlobal_[i]];
+      double values[kNumInterfaceConstants];
+      interfaceConstants(laws_[in.law], edgeLength(localToGlobal_[i]), in.frictionPenalty, values);
+      for (int k = 0; k < kNumInterfaceConstants; ++k) c(i, k) = values[k];
+    }
+    Kokkos::deep_copy(constants_, c);
+  }
 
   std::vector<std::array<double, 5>> offsets;
   std::vector<std::array<double, 3>> energy0;
@@ -248,8 +259,8 @@ void InterfaceSet::addForces(const StepState& state, NodalView force) {
     // The forces are asked for at the end of the step (u_{n+1}) before the integrator advances its clock.
     const double time = state.time + state.dt, dt = state.dt, threshold = ruptureThreshold_;
     const InterfaceForceKernel<MemSpace, ConstNodalView> kernel{
-        geo,       law_, lawTable_, length_, frictionPenalty_, staticFriction_, handover_, endState_, interfaceState_,
-        slotForce_, time, dt,       threshold};
+        geo,       law_, lawTable_, length_, frictionPenalty_, constants_, staticFriction_, handover_, endState_,
+        interfaceState_, slotForce_, time, dt, threshold};
     kernel.run<ExecSpace>(static_cast<int>(n));
   }
   gatherSlots(gather_, slotForce_, force);

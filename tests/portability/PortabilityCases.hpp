@@ -135,6 +135,7 @@ struct InterfaceCase {
   Kokkos::View<int*, Mem> law;
   Kokkos::View<interfaces::InterfaceLaw*, Mem> table;
   Kokkos::View<double*, Mem> length, pf;
+  Kokkos::View<double* [interfaces::kNumInterfaceConstants], Mem> constants;
   Kokkos::View<double* [2], Mem> fs, handover, slot;
   Kokkos::View<double**, Mem> state, times;
   std::vector<double> rate;  // displacement rate per node and direction [m/step]
@@ -150,6 +151,7 @@ struct InterfaceCase {
     table = decltype(table)("laws", 2);
     length = decltype(length)("length", n);
     pf = decltype(pf)("pf", n);
+    constants = decltype(constants)("constants", n);
     fs = decltype(fs)("fs", n);
     handover = decltype(handover)("handover", n);
     slot = decltype(slot)("slots", 4 * n);
@@ -163,6 +165,7 @@ struct InterfaceCase {
     auto hTable = Kokkos::create_mirror_view(table);
     auto hLen = Kokkos::create_mirror_view(length);
     auto hPf = Kokkos::create_mirror_view(pf);
+    auto hConstants = Kokkos::create_mirror_view(constants);
     auto hFs = Kokkos::create_mirror_view(fs);
     auto hHand = Kokkos::create_mirror_view(handover);
     auto hS = Kokkos::create_mirror_view(state);
@@ -195,6 +198,9 @@ struct InterfaceCase {
       hLaw(i) = unit(random) < 0.8 ? 0 : 1;
       hLen(i) = h;
       hPf(i) = (0.01 + unit(random)) * 1000 * E;
+      double c[interfaces::kNumInterfaceConstants];
+      interfaces::interfaceConstants(hTable(hLaw(i)), h, hPf(i), c);
+      for (int k = 0; k < interfaces::kNumInterfaceConstants; ++k) hConstants(i, k) = c[k];
       const double damage = unit(random) < 0.3 ? unit(random) : (unit(random) < 0.2 ? 1.0 : 0.0);
       for (int k = 0; k < 2; ++k) {
         hFs(i, k) = 0.5 + 0.2 * unit(random);
@@ -213,6 +219,7 @@ struct InterfaceCase {
     Kokkos::deep_copy(table, hTable);
     Kokkos::deep_copy(length, hLen);
     Kokkos::deep_copy(pf, hPf);
+    Kokkos::deep_copy(constants, hConstants);
     Kokkos::deep_copy(fs, hFs);
     Kokkos::deep_copy(handover, hHand);
     Kokkos::deep_copy(state, hS);
@@ -228,8 +235,8 @@ struct InterfaceCase {
     Kokkos::deep_copy(u, hu);
   }
   void evaluate(int step) {
-    interfaces::InterfaceForceKernel<Mem, Nodal>{geo,   law,   table, length,      pf,   fs,  handover,
-                                                 state, times, slot,  1e-3 * step, 1e-3, 1e-3}
+    interfaces::InterfaceForceKernel<Mem, Nodal>{geo,  law,   table, length, pf,          constants, fs,
+                                                 handover, state, times, slot, 1e-3 * step, 1e-3,      1e-3}
         .template run<ExecSpace>(n);
     Kokkos::fence();
   }

@@ -53,8 +53,19 @@ struct RunPeaks {
   }
 };
 
+// Wall seconds spent writing output (snapshots, module series, energy rows, checkpoints) inside the time loop.
+struct OutputClock {
+  double seconds = 0.0;
+  template <class F>
+  void time(F&& write) {
+    const auto start = Clock::now();
+    write();
+    seconds += std::chrono::duration<double>(Clock::now() - start).count();
+  }
+};
+
 void writeSummary(const std::string& path, const Scene& scene, double wallSeconds, long stepsRun,
-                  double balanceError, double maxSpeed, const RunPeaks& peaks) {
+                  double balanceError, double maxSpeed, const RunPeaks& peaks, double outputSeconds) {
   const auto& mesh = scene.mesh();
   const double dt = scene.integrator().timeStep();
   const double updatesPerSecond = wallSeconds > 0 ? mesh.numGlobalElements() * stepsRun / wallSeconds : 0.0;
@@ -73,6 +84,12 @@ void writeSummary(const std::string& path, const Scene& scene, double wallSecond
       << "  \"steps_this_run\": " << stepsRun << ",\n"
       << "  \"simulated_time_s\": " << jsonNumber(scene.integrator().time()) << ",\n"
       << "  \"wall_time_s\": " << jsonNumber(wallSeconds) << ",\n"
+      << "  \"output_time_s\": " << jsonNumber(outputSeconds) << ",\n"
+      << "  \"setup_time_s\": {";
+  const auto& setup = scene.setupSeconds();
+  for (size_t k = 0; k < setup.size(); ++k)
+    out << (k ? ", " : "") << "\"" << setup[k].first << "\": " << jsonNumber(setup[k].second);
+  out << "},\n"
       << "  \"element_updates_per_s\": " << jsonNumber(updatesPerSecond) << ",\n"
       << "  \"max_speed_m_per_s\": " << jsonNumber(maxSpeed) << ",\n"
       << "  \"peak_max_speed_m_per_s\": " << jsonNumber(peaks.maxSpeed) << ",\n"
@@ -159,6 +176,7 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     const auto start = Clock::now();
     auto lastProgress = start;
     const long firstStep = integrator.stepCount();
+    OutputClock output;
     while (integrator.stepCount() < total) {
       integrator.step();
       const long s = integrator.stepCount();
@@ -171,13 +189,15 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
             << scene.stableLimit().dt << " s) or the scene is ill-posed";
         throw RunError(msg.str());
       }
-      if (snapshot) writer.writeSnapshot(s, integrator.time());
-      for (const auto& m : integrator.modules()) m->writeOutput(integrator.currentState(), s, last);
+      output.time([&] {
+        if (snapshot) writer.writeSnapshot(s, integrator.time());
+        for (const auto& m : integrator.modules()) m->writeOutput(integrator.currentState(), s, last);
+      });
       causality.check(comm);
       const bool energyRow = s % energyEvery == 0 || last;
       if (energyRow || s % balanceCheckEvery == 0) {
         const EnergyLedger energy = integrator.energy();
-        if (energyRow) energyLog.append(s, integrator.time(), energy, initialTotal);
+        if (energyRow) output.time([&] { energyLog.append(s, integrator.time(), energy, initialTotal); });
         const double error = EnergyLog::relativeEnergyError(energy, initialTotal);
         const bool judged = s >= balanceWarmUpSteps;
         peaks.update(judged ? error : 0.0, integrator.maxSpeed());
@@ -193,8 +213,10 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
         }
       }
       if (checkpointEvery > 0 && s % checkpointEvery == 0 && !last)
-        writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep,
-                        scene.record());
+        output.time([&] {
+          writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep,
+                          scene.record());
+        });
       const bool stopNow = options.stopAfterSteps >= 0 && s - firstStep >= options.stopAfterSteps;
       if (!last && (stopNow || (s % signalCheckEvery == 0 && stopRequested(comm)))) {
         writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep,
@@ -222,13 +244,23 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     const double balance = EnergyLog::relativeBalanceError(finalEnergy, initialTotal);
     const double maxSpeed = integrator.maxSpeed();
     const long stepsRun = integrator.stepCount() - firstStep;
-    if (root) writeSummary(directory.workPath() + "/summary.json", scene, wall, stepsRun, balance, maxSpeed, peaks);
+    if (root)
+      writeSummary(directory.workPath() + "/summary.json", scene, wall, stepsRun, balance, maxSpeed, peaks,
+                   output.seconds);
     directory.commit();
     if (root && !quiet) {
       std::cout << std::defaultfloat << std::setprecision(4) << "finished " << stepsRun << " steps in "
                 << formatSeconds(wall) << " ("
                 << (wall > 0 ? mesh.numGlobalElements() * stepsRun / wall : 0.0) << " element updates/s), energy "
                 << "balance error " << balance << "; results in " << settings.output.directory << std::endl;
+      double setup = 0.0;
+      std::ostringstream phases;
+      for (const auto& [phase, seconds] : scene.setupSeconds()) {
+        setup += seconds;
+        phases << (phases.tellp() > 0 ? ", " : "") << phase << " " << formatSeconds(seconds);
+      }
+      std::cout << "set-up " << formatSeconds(setup) << " (" << phases.str() << "); of the time loop, output "
+                << formatSeconds(output.seconds) << std::endl;
     }
     return RunOutcome::Finished;
   } catch (const RunError&) {

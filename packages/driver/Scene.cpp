@@ -5,6 +5,7 @@
 #include "fracas/Parameters.hpp"
 #include "mesh/MeshBroadcast.hpp"
 #include "mesh/MeshBuilder.hpp"
+#include "mesh/MeshOrder.hpp"
 #include "mesh/Partition.hpp"
 #include "output/Checksum.hpp"
 #include "output/RunDirectory.hpp"
@@ -12,6 +13,7 @@
 
 #include <Teuchos_CommHelpers.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -66,11 +68,21 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
   initialStress_ = parseInitialStress(scene.sublist("Initial Stress"), material_);
 
   const std::string sceneDirectory = std::filesystem::path(path).parent_path().string();
+  auto lap = std::chrono::steady_clock::now();
+  auto phase = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    setupSeconds_.push_back({name, std::chrono::duration<double>(now - lap).count()});
+    lap = now;
+  };
   MeshData meshData = buildMeshOnRoot(scene.sublist("Mesh"), sceneDirectory, *comm);
+  phase("mesh");
   for (const auto& factory : modules.factories())
     if (scene.isSublist(factory->key())) factory->prepareMesh(scene.sublist(factory->key()), meshData);
+  renumberNodesByFirstUse(meshData);
   quality_ = checkMesh(meshData);
+  phase("mesh preparation");
   mesh_ = std::make_unique<Discretization>(meshData, partition(meshData, *comm), comm);
+  phase("partition");
 
   std::vector<std::unique_ptr<Module>> physics;
   const FactoryContext context{meshData, material_, initialStress_, &physics};
@@ -84,8 +96,10 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
   // After the factories validated (and filled in) their sublists.
   record_ = sceneRecord(scene, meshData);
   integrator_ = std::make_unique<ExplicitIntegrator>(*mesh_, std::move(physics), registry_, material_, initialStress_);
+  phase("modules");
 
   stable_ = integrator_->stableTimeStep();
+  phase("stable step");
   if (!(std::isfinite(stable_.dt) && stable_.dt > 0.0)) {
     std::ostringstream msg;
     msg << "the stable time step is " << stable_.dt << " s (" << stable_.reason
@@ -125,6 +139,24 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
   }
 }
 
+void Scene::printMemory(std::ostream& out) const {
+  const double nodes = mesh_->numOverlapNodes();
+  const size_t nodal = mesh_->memoryBytes() + integrator_->nodalStateBytes();
+  size_t total = nodal;
+  std::ostringstream parts;
+  parts << std::setprecision(3) << "mesh and nodal state " << nodal / 1e6 << " MB (" << nodal / nodes
+        << " B per node, elements' nodes and gathers included)";
+  for (const auto& m : integrator_->modules()) {
+    const MemoryUse use = m->memoryUse();
+    if (use.bytes == 0) continue;
+    total += use.bytes;
+    parts << "; " << m->name() << " " << use.bytes / 1e6 << " MB";
+    if (use.entities > 0) parts << " (" << static_cast<double>(use.bytes) / use.entities << " B per " << use.entity << ")";
+  }
+  out << "memory           " << std::setprecision(3) << total / 1e6 << " MB on rank 0: " << parts.str()
+      << std::setprecision(6) << "\n";
+}
+
 void Scene::printDerived(std::ostream& out) const {
   const double dt = integrator_->timeStep();
   out << std::setprecision(6);
@@ -145,6 +177,7 @@ void Scene::printDerived(std::ostream& out) const {
       << "modules          ";
   for (size_t i = 0; i < moduleNames_.size(); ++i) out << (i ? ", " : "") << moduleNames_[i];
   out << "\noutput           " << settings_.output.directory << "\n";
+  printMemory(out);
   for (const auto& m : integrator_->modules())
     for (const auto& [name, value] : m->derivedQuantities())
       out << std::left << std::setw(17) << name << value << "\n";

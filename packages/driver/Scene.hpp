@@ -33,9 +33,13 @@ class Scene {
   // as "Scene->...->name = value" (Scene->Run and Scene->Checkpoint left out: they may change between the parts
   // of a run) and a digest of the mesh (a mesh file may change under the same name).
   const std::vector<std::string>& record() const { return record_; }
+  // Wall seconds of the set-up's phases on this rank (mesh, mesh preparation, partition, modules, stable step).
+  const std::vector<std::pair<std::string, double>>& setupSeconds() const { return setupSeconds_; }
 
   // The derived quantities printed by --check (rank 0 prints).
   void printDerived(std::ostream& out) const;
+  // The memory line of --check: this rank's arrays, per node, element and interface.
+  void printMemory(std::ostream& out) const;
 
  private:
   SceneSettings settings_;
@@ -49,6 +53,7 @@ class Scene {
   long numSteps_ = 0;
   std::vector<std::string> moduleNames_;
   std::vector<std::string> record_;
+  std::vector<std::pair<std::string, double>> setupSeconds_;
   int ranks_ = 1;
 };
 

@@ -27,6 +27,11 @@ class ElasticityModule : public Module {
 
   void setup(const SetupContext& context) override;
   void addLumpedMass(Kokkos::View<double*, MemSpace> mass) const override;
+  MemoryUse memoryUse() const override {
+    return {viewBytes(geometry_.gradN, geometry_.area, cornerForces_, viscousPower_, viscousDissipation_,
+                      massDampingDissipation_, mass_),
+            geometry_.area.extent(0), "element"};
+  }
   void addNodalDamping(Kokkos::View<double* [3], MemSpace> damping) const override;
   TimeStepLimit stableTimeStep() const override;
   bool needsOverlapVelocity() const override { return damping_.stiffnessProportional > 0.0; }

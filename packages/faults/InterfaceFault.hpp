@@ -24,6 +24,7 @@ class InterfaceFault : public FaultModule {
     interfaces_.addSpringStiffness(rowSum);
   }
   std::string springBoundReason() const override;
+  MemoryUse memoryUse() const override { return interfaces_.memoryUse(); }
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
   void rootRecord(const StepState& state, std::vector<double>& values, std::vector<double>& rupture) const override;
   // The contact search takes over its ends after large sliding (interfaces::InterfaceSet::enableHandover).

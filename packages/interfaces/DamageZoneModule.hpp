@@ -22,6 +22,7 @@ class DamageZoneModule : public Module {
     interfaces_.addSpringStiffness(rowSum);
   }
   std::string springBoundReason() const override;
+  MemoryUse memoryUse() const override { return interfaces_.memoryUse(); }
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
   void openOutput(const std::string& directory, long resumeAfterStep) override { directory_ = directory; }
   void writeOutput(const StepState& state, long step, bool last) override;

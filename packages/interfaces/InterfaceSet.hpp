@@ -78,6 +78,13 @@ class InterfaceSet {
     return std::hypot(endPoints_[g][1][0] - endPoints_[g][0][0], endPoints_[g][1][1] - endPoints_[g][0][1]);
   }
   size_t numLocal() const { return localToGlobal_.size(); }
+  // Its arrays on this rank, per local interface.
+  MemoryUse memoryUse() const {
+    return {viewBytes(nodes_, law_, ownedA_, length_, offsetN_, offsetT_, frictionPenalty_, constants_, staticFriction_,
+                      handover_, endState_, interfaceState_, initialEnergy_, slotForce_, gather_.offsets,
+                      gather_.slots),
+            numLocal(), "interface"};
+  }
 
   // Hands ends over to a contact search (before setup): an end without cohesion (broken, or a fault's) stops
   // acting once its two nodes are more than radius[g][k] apart; they meet other elements' faces by then.

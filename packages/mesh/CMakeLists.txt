@@ -2,6 +2,7 @@
 # (METIS) and broadcasts it.
 target_sources(fracas PRIVATE
   DamageZoneSplit.cpp
+  MeshOrder.cpp
   EdgePaths.cpp
   FaultSplit.cpp
   GeneratedMesh.cpp

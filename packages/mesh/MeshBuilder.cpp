@@ -3,6 +3,7 @@
 #include "fracas/Parameters.hpp"
 #include "mesh/GeneratedMesh.hpp"
 #include "mesh/MeshFileReader.hpp"
+#include "mesh/MeshOrder.hpp"
 #include "mesh/MeshQuality.hpp"
 #include "mesh/MeshSettings.hpp"
 #include "mesh/StructuredMesh.hpp"
@@ -53,6 +54,8 @@ MeshData buildMesh(Teuchos::ParameterList& meshList, const std::string& sceneDir
   MeshData result;
   if (source == "generate") {
     result = mesh::generateMesh(mesh::readGenerateSettings(meshList));
+    // gmsh's element order wanders over the domain; a mesh file keeps the user's numbering.
+    orderElementsAlongCurve(result);
   } else if (source == "structured") {
     result = mesh::structuredMesh(mesh::readStructuredSettings(meshList));
   } else {

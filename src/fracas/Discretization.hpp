@@ -8,6 +8,7 @@
 // fields bitwise independent of the rank count; the price is that elements on a partition seam are computed
 // by both neighbours. Only the displacement (and, when a module needs it, the velocity) is imported from owners
 // to ghosts each step; nothing is exported.
+#include "fracas/MemoryUse.hpp"
 #include "fracas/MeshData.hpp"
 #include "fracas/StateRegistry.hpp"
 #include "fracas/Types.hpp"
@@ -65,6 +66,12 @@ class Discretization {
   LO numOwnedNodes() const { return static_cast<LO>(ownedNodes_->getNodeNumElements()); }
   LO numOverlapNodes() const { return static_cast<LO>(overlapNodes_->getNodeNumElements()); }
   long long numGlobalNodes() const { return static_cast<long long>(ownedNodes_->getGlobalNumElements()); }
+  // What the mesh's arrays take on this rank (per overlap node: coordinates; per local element: its nodes, ids
+  // and corner gather).
+  size_t memoryBytes() const {
+    return viewBytes(coords_, elementNodes_, elementGlobalIds_, ownedElements_, cornerGather_.offsets,
+                     cornerGather_.slots);
+  }
   // Reference coordinates of the overlap nodes.
   Kokkos::View<const double* [2], MemSpace> coordinates() const { return coords_; }
 

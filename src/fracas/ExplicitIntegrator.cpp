@@ -191,6 +191,13 @@ void ExplicitIntegrator::initialize() {
 
 void ExplicitIntegrator::restored() { refreshOverlap(); }
 
+size_t ExplicitIntegrator::nodalStateBytes() const {
+  size_t bytes = viewBytes(mass_, dashpots_);
+  for (const auto& vector : {u_, v_, a_, f_, uOverlap_, vOverlap_})
+    if (!vector.is_null()) bytes += vector->getLocalLength() * vector->getNumVectors() * sizeof(double);
+  return bytes;
+}
+
 void ExplicitIntegrator::step() {
   const double dt = dt_, h = 0.5 * dt_;
   {

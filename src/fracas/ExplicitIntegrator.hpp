@@ -26,6 +26,8 @@ class ExplicitIntegrator {
   TimeStepLimit stableTimeStep() const;
   void setTimeStep(double dt) { dt_ = dt; }
   double timeStep() const { return dt_; }
+  // What the nodal state takes on this rank (u, v, a, f owned; u, v overlap; mass; dashpots).
+  size_t nodalStateBytes() const;
 
   // Fresh start: initial conditions, then the forces and accelerations at t = 0.
   void initialize();

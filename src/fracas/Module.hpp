@@ -5,6 +5,7 @@
 #include "fracas/Discretization.hpp"
 #include "fracas/EnergyLedger.hpp"
 #include "fracas/Material.hpp"
+#include "fracas/MemoryUse.hpp"
 #include "fracas/StateRegistry.hpp"
 
 #include <Kokkos_Core.hpp>
@@ -96,6 +97,9 @@ class Module {
   // (the module keeps its own interval), closed at the end. Collective.
   virtual void openOutput(const std::string& directory, long resumeAfterStep) {}
   virtual void writeOutput(const StepState& state, long step, bool last) {}
+
+  // What the module's arrays take on this rank, for --check.
+  virtual MemoryUse memoryUse() const { return {}; }
 
   // Derived quantities for --check, as (name, value with unit) lines; warnings start with "WARNING".
   virtual std::vector<std::pair<std::string, std::string>> derivedQuantities() const { return {}; }

@@ -26,3 +26,10 @@ fracas_add_test(NAME test_damage_zone_split
     test_damage_zone_split.cpp
     ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
   LABELS unit mesh)
+
+# The memory order of the mesh: elements along a space-filling curve, nodes by first use.
+fracas_add_test(NAME test_node_order
+  SOURCES
+    test_node_order.cpp
+    ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+  LABELS unit mesh)

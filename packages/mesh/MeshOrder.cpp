@@ -1,0 +1,83 @@
+#include "mesh/MeshOrder.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+namespace fracas {
+
+namespace {
+
+// The bits of x (16 of them) spread to the even bits of the result.
+uint32_t spread(uint32_t x) {
+  x &= 0xffff;
+  x = (x | (x << 8)) & 0x00ff00ff;
+  x = (x | (x << 4)) & 0x0f0f0f0f;
+  x = (x | (x << 2)) & 0x33333333;
+  x = (x | (x << 1)) & 0x55555555;
+  return x;
+}
+
+}  // namespace
+
+void orderElementsAlongCurve(MeshData& mesh) {
+  const size_t n = mesh.triangles.size();
+  if (n == 0) return;
+  std::vector<std::array<double, 2>> centroid(n, {0.0, 0.0});
+  for (size_t t = 0; t < n; ++t)
+    for (int c = 0; c < 2; ++c)
+      for (long long v : mesh.triangles[t]) centroid[t][c] += mesh.nodes[v][c] / 3.0;
+  std::array<double, 2> low = centroid[0], high = low;
+  for (const auto& p : centroid)
+    for (int c = 0; c < 2; ++c) {
+      low[c] = std::min(low[c], p[c]);
+      high[c] = std::max(high[c], p[c]);
+    }
+  std::vector<uint32_t> key(n);
+  for (size_t t = 0; t < n; ++t) {
+    uint32_t cell[2];
+    for (int c = 0; c < 2; ++c) {
+      const double span = high[c] > low[c] ? high[c] - low[c] : 1.0;
+      cell[c] = static_cast<uint32_t>(std::min(65535.0, (centroid[t][c] - low[c]) / span * 65536.0));
+    }
+    key[t] = spread(cell[0]) | (spread(cell[1]) << 1);
+  }
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return key[a] < key[b]; });
+  std::vector<std::array<long long, 3>> triangles(n);
+  for (size_t k = 0; k < n; ++k) triangles[k] = mesh.triangles[order[k]];
+  mesh.triangles = std::move(triangles);
+}
+
+void renumberNodesByFirstUse(MeshData& mesh) {
+  const long long n = static_cast<long long>(mesh.nodes.size());
+  std::vector<long long> newId(n, -1);
+  long long next = 0;
+  for (const auto& t : mesh.triangles)
+    for (long long v : t)
+      if (newId[v] < 0) newId[v] = next++;
+  for (long long v = 0; v < n; ++v)
+    if (newId[v] < 0) newId[v] = next++;
+
+  std::vector<std::array<double, 2>> nodes(n);
+  for (long long v = 0; v < n; ++v) nodes[newId[v]] = mesh.nodes[v];
+  mesh.nodes = std::move(nodes);
+  for (auto& t : mesh.triangles)
+    for (auto& v : t) v = newId[v];
+  auto renumber = [&](std::vector<Edge>& edges) {
+    for (auto& e : edges)
+      for (auto& v : e) v = newId[v];
+  };
+  for (auto& [name, edges] : mesh.boundaries) renumber(edges);
+  for (auto& [name, edges] : mesh.lines) renumber(edges);
+  renumber(mesh.tiedNodes);
+  for (auto& i : mesh.interfaces)
+    for (int k = 0; k < 2; ++k) {
+      i.nodesA[k] = newId[i.nodesA[k]];
+      i.nodesB[k] = newId[i.nodesB[k]];
+    }
+}
+
+}  // namespace fracas

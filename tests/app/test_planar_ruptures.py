@@ -1,10 +1,14 @@
 """The quick planar scenes of the paper without damage (docs/physics.md): the sub-Rayleigh one
 (S = 1.0) is bilateral and symmetric and stays below c_R; the supershear one (S = 0.7) goes beyond c_s and stays
-below c_p, with its transition within a factor 2 of L_trans; both close their energy budget within 1%."""
+below c_p, and its peak slip rate hands over to the supershear front within 25 % of L_trans (Andrews' estimate;
+the handover is converged with the mesh, docs/accuracy.md); both close their energy budget within 1%."""
 import csv
 import json
 import os
+import re
 import shutil
+import subprocess
+import sys
 
 import h5py
 import numpy as np
@@ -95,6 +99,17 @@ class PlanarRuptures(harness.WorkDirTest):
         print(f"supershear transition at {transition:.0f} m (L_trans = {L_TRANS_S07:.0f} m)")
         self.assertGreaterEqual(transition, 0.5 * L_TRANS_S07)
         self.assertLessEqual(transition, 2.0 * L_TRANS_S07)
+        # Where the peak slip rate moves to the leading front (scripts/transition_measures.py): 7.6 R0 on this
+        # mesh, 8.8 R0 at 12 x finer (docs/accuracy.md), against L_trans = 7.8 R0.
+        analysis = subprocess.run(
+            [sys.executable, os.path.join(harness.HERE, "..", "..", "scripts", "rupture_analysis.py"),
+             os.path.join(self.work, "results", "planar_s0.7_quick"), "--R0", str(R0)],
+            capture_output=True, text=True, check=True).stdout
+        handovers = [float(x) * R0 for x in re.findall(r"peak slip rate hands over .*: ([0-9.]+) R0", analysis)]
+        print(f"peak slip rate hands over at {handovers} m")
+        self.assertEqual(len(handovers), 2, analysis)
+        for handover in handovers:
+            self.assertLess(abs(handover / L_TRANS_S07 - 1.0), 0.25)
         self.assertLess(abs(summary["energy_balance_relative_error"]), 0.01)
 
 

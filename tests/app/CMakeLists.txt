@@ -1,6 +1,6 @@
 # Tests of the fracas executable: input errors, rank-count independence, checkpoint/restart.
 set(python /usr/bin/python3)
-foreach(name input_errors hostile_scenes stability nucleation_patch ranks restart planar_ruptures damage_ruptures depth_series complex_faults)
+foreach(name input_errors hostile_scenes stability nucleation_patch ranks restart planar_ruptures damage_ruptures depth_series complex_faults study)
   add_test(NAME app_${name}
            COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py --fracas $<TARGET_FILE:fracas_app>
                    --mpirun ${FRACAS_MPIEXEC})
@@ -40,3 +40,5 @@ if(Kokkos_DEVICES MATCHES "OPENMP")
   set_tests_properties(app_backends PROPERTIES LABELS "app;portability" PROCESSORS 2
                        ENVIRONMENT "FRACAS_SERIAL_BINARY=${FRACAS_SERIAL_BINARY}")
 endif()
+# The parametric-study driver (scripts/study.py): its metrics on synthetic results, and a two-case study.
+set_tests_properties(app_study PROPERTIES LABELS "app;studies")

@@ -1,0 +1,326 @@
+#!/usr/bin/env python3
+"""Parametric studies: one base scene, swept parameters, one run per case, one table.
+
+A study file is Teuchos XML like a scene (docs/studies.md has the reference):
+
+    <ParameterList name="Study">
+      <Parameter name="Name" type="string" value="resolution"/>
+      <Parameter name="Base scene" type="string" value="../input/planar_s1.0_quick.xml"/>  (relative to the file)
+      <ParameterList name="Sweeps">            (every combination of the sweeps' values is a case)
+        <ParameterList name="ds">
+          <Parameter name="Path" type="string" value="Mesh->Fine element size"/>
+          <Parameter name="Values" type="Array(double)" value="{230, 115}"/>
+        </ParameterList>
+      </ParameterList>
+      <ParameterList name="Set">               (optional: the same change in every case)
+        <Parameter name="Time->End time" type="double" value="3"/>
+      </ParameterList>
+      <Parameter name="Metrics" type="string" value="rupture time at 5 R0, front transition, handover"/>
+      <Parameter name="R0" type="double" value="1194"/>   (m, for the metrics in R0; default: from fracas --check)
+      <ParameterList name="Run">
+        <Parameter name="Parallel cases" type="int" value="2"/>   (how many run at once here)
+        <Parameter name="Ranks" type="int" value="1"/>            (per case, through mpirun)
+        <Parameter name="Threads" type="int" value="1"/>          (per rank, --kokkos-threads)
+        <Parameter name="Directory" type="string" value="studies"/>   (relative to the study file)
+      </ParameterList>
+    </ParameterList>
+
+Usage:
+    study.py run STUDY.xml [--fracas PATH]       runs the cases not yet finished (finished ones are kept), then
+                                                 writes the table (table.csv, table.json) and plot (table.png)
+    study.py slurm STUDY.xml [--fracas PATH]     writes slurm.sh, a job array of the cases (the batch system runs
+                                                 them: `sbatch slurm.sh`, then `study.py table STUDY.xml`)
+    study.py run-case STUDY.xml K [--fracas P]   runs case K alone (what each array task does)
+    study.py table STUDY.xml                     the table and plot from the finished cases
+
+Each case lives in <Directory>/<Name>/case_K/: its scene.xml, its results, and case.json (the swept values,
+the commit, the wall time of the process and of the time loop, steps, throughput, exit code and metrics). A case
+is finished when case.json says so for the same scene text; a changed study reruns only the cases it changed.
+"""
+import argparse
+import concurrent.futures
+import datetime
+import hashlib
+import itertools
+import json
+import os
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ET
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import study_metrics  # noqa: E402
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FRACAS = os.path.join(REPO, "build", "app", "fracas")
+
+
+class StudyError(Exception):
+    pass
+
+
+def _child(parent, tag, name):
+    for element in parent.findall(tag):
+        if element.get("name") == name:
+            return element
+    return None
+
+
+def _value(parent, name, default=None):
+    p = _child(parent, "Parameter", name)
+    if p is None:
+        if default is None:
+            raise StudyError(f"the study has no '{name}'")
+        return default
+    text, kind = p.get("value"), p.get("type")
+    if kind == "double":
+        return float(text)
+    if kind == "int":
+        return int(text)
+    if kind == "bool":
+        return text.lower() == "true"
+    if kind.startswith("Array"):
+        items = [x.strip() for x in text.strip().strip("{}").split(",") if x.strip()]
+        return [float(x) for x in items] if kind == "Array(double)" else items
+    return text
+
+
+def set_parameter(scene_root, path, value, kind=None):
+    """Sets `A->B->name` in a scene tree to `value`, creating the sublists and the parameter where absent (with
+    type `kind`, or one guessed from the value)."""
+    *lists, name = [part.strip() for part in path.split("->")]
+    node = scene_root
+    for sub in lists:
+        child = _child(node, "ParameterList", sub)
+        if child is None:
+            child = ET.SubElement(node, "ParameterList", name=sub)
+        node = child
+    p = _child(node, "Parameter", name)
+    if p is None:
+        guess = kind or ("double" if isinstance(value, float) else "int" if isinstance(value, int) else "string")
+        p = ET.SubElement(node, "Parameter", name=name, type=guess)
+    if isinstance(value, bool):
+        text = "true" if value else "false"
+    elif isinstance(value, float):
+        text = repr(value)
+    else:
+        text = str(value)
+    p.set("value", text)
+
+
+class Study:
+    def __init__(self, path):
+        self.path = os.path.abspath(path)
+        here = os.path.dirname(self.path)
+        root = ET.parse(self.path).getroot()
+        self.name = _value(root, "Name")
+        if not self.name or "/" in self.name or self.name in (".", ".."):
+            raise StudyError(f"the study's Name '{self.name}' must be a plain name")
+        self.base = os.path.normpath(os.path.join(here, _value(root, "Base scene")))
+        if not os.path.isfile(self.base):
+            raise StudyError(f"the base scene {self.base} does not exist")
+        self.sweeps = []
+        sweeps = _child(root, "ParameterList", "Sweeps")
+        for sweep in (sweeps.findall("ParameterList") if sweeps is not None else []):
+            values = _value(sweep, "Values")
+            kind = _child(sweep, "Parameter", "Values").get("type")
+            self.sweeps.append((sweep.get("name"), _value(sweep, "Path"), values,
+                                {"Array(double)": "double", "Array(int)": "int"}.get(kind, "string")))
+        fixed = _child(root, "ParameterList", "Set")
+        self.fixed = [(p.get("name"), _value(fixed, p.get("name")), p.get("type"))
+                      for p in (fixed.findall("Parameter") if fixed is not None else [])]
+        metrics = _value(root, "Metrics", "")
+        self.metrics = [m.strip() for m in metrics.split(",") if m.strip()]
+        for m in self.metrics:
+            study_metrics.parse(m)  # refuses an unknown metric now, not after the runs
+        self.R0 = _value(root, "R0", 0.0) or None
+        run = _child(root, "ParameterList", "Run")
+        run = run if run is not None else ET.Element("ParameterList")
+        self.parallel = _value(run, "Parallel cases", 1)
+        self.ranks = _value(run, "Ranks", 1)
+        self.threads = _value(run, "Threads", 1)
+        self.directory = os.path.join(here, _value(run, "Directory", "studies"), self.name)
+
+    def cases(self):
+        """Every combination of the sweeps' values: a list of {sweep name: value}."""
+        names = [s[0] for s in self.sweeps]
+        return [dict(zip(names, combo)) for combo in itertools.product(*[s[2] for s in self.sweeps])]
+
+    def scene_text(self, case):
+        tree = ET.parse(self.base)
+        root = tree.getroot()
+        for path, value, kind in self.fixed:
+            set_parameter(root, path, value, kind)
+        for name, path, _, kind in self.sweeps:
+            set_parameter(root, path, case[name], kind)
+        # Every case's results in its own folder (study_metrics.results_directory), and quiet.
+        set_parameter(root, "Output->Directory", "output", "string")
+        set_parameter(root, "Run->Quiet", True, "bool")
+        return ET.tostring(root, encoding="unicode")
+
+    def case_directory(self, k):
+        return os.path.join(self.directory, f"case_{k}")
+
+
+def commit():
+    try:
+        return subprocess.run(["git", "-C", REPO, "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                              check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def read_record(directory):
+    try:
+        with open(os.path.join(directory, "case.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def finished(study, k):
+    record = read_record(study.case_directory(k))
+    text = study.scene_text(study.cases()[k])
+    return record is not None and record.get("status") == "finished" and \
+        record.get("scene_sha256") == hashlib.sha256(text.encode()).hexdigest()
+
+
+def run_case(study, k, fracas):
+    """Runs case k (whatever its state) and writes its case.json; returns the record."""
+    case = study.cases()[k]
+    directory = study.case_directory(k)
+    os.makedirs(directory, exist_ok=True)
+    text = study.scene_text(case)
+    scene = os.path.join(directory, "scene.xml")
+    with open(scene, "w") as f:
+        f.write(text)
+    command = [fracas, "--quiet", f"--kokkos-threads={study.threads}", "scene.xml"]
+    if study.ranks > 1:
+        root = ["--allow-run-as-root"] if os.geteuid() == 0 else []  # Open MPI refuses root without it
+        command = ["mpirun"] + root + ["--oversubscribe", "-np", str(study.ranks)] + command
+    start = time.time()
+    run = subprocess.run(command, cwd=directory, capture_output=True, text=True)
+    wall = time.time() - start
+    with open(os.path.join(directory, "fracas.log"), "w") as f:
+        f.write(run.stdout + run.stderr)
+    record = {"case": k, "values": case, "commit": commit(), "ranks": study.ranks, "threads": study.threads,
+              "scene_sha256": hashlib.sha256(text.encode()).hexdigest(), "exit": run.returncode,
+              "process_wall_s": wall, "date": datetime.datetime.now().isoformat(timespec="seconds"),
+              "status": "finished" if run.returncode == 0 else "failed"}
+    if run.returncode == 0:
+        results = study_metrics.results_directory(directory)
+        with open(os.path.join(results, "summary.json")) as f:
+            summary = json.load(f)
+        record.update(steps=summary["steps"], loop_wall_s=summary["wall_time_s"],
+                      updates_per_s=summary["element_updates_per_s"],
+                      balance_error=summary["energy_balance_relative_error"])
+        R0 = study.R0 or study_metrics.process_zone(fracas, scene)
+        record["metrics"] = {m: study_metrics.evaluate(m, results, R0) for m in study.metrics}
+    else:
+        record["error"] = (run.stderr.strip().splitlines() or ["(no message)"])[-1]
+    with open(os.path.join(directory, "case.json"), "w") as f:
+        json.dump(record, f, indent=1)
+    return record
+
+
+def table(study):
+    """table.csv and table.json from the cases' records, and table.png (each metric against loop wall time)."""
+    records = [read_record(study.case_directory(k)) for k in range(len(study.cases()))]
+    records = [r for r in records if r is not None]
+    columns = ["case"] + [s[0] for s in study.sweeps] + ["status", "exit", "commit", "ranks", "threads", "steps",
+                                                        "loop_wall_s", "process_wall_s", "updates_per_s",
+                                                        "balance_error"] + study.metrics
+    rows = []
+    for r in records:
+        row = {"case": r["case"], **r["values"], **{c: r.get(c) for c in columns[1 + len(study.sweeps):]
+                                                    if c not in study.metrics}}
+        row.update({m: (r.get("metrics") or {}).get(m) for m in study.metrics})
+        rows.append(row)
+    os.makedirs(study.directory, exist_ok=True)
+    with open(os.path.join(study.directory, "table.json"), "w") as f:
+        json.dump(rows, f, indent=1)
+    with open(os.path.join(study.directory, "table.csv"), "w") as f:
+        f.write(",".join(columns) + "\n")
+        for row in rows:
+            f.write(",".join("" if row.get(c) is None else str(row.get(c)) for c in columns) + "\n")
+    plot(study, rows)
+    return rows
+
+
+def plot(study, rows):
+    done = [r for r in rows if r["status"] == "finished"]
+    if not done or not study.metrics:
+        return
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(study.metrics), figsize=(4.5 * len(study.metrics), 3.6), squeeze=False)
+    for ax, m in zip(axes[0], study.metrics):
+        points = [(r["loop_wall_s"], r[m]) for r in done if isinstance(r[m], (int, float))]
+        if points:
+            ax.plot(*zip(*points), "o")
+        ax.set_xscale("log")
+        ax.set_xlabel("wall time of the time loop (s)")
+        ax.set_title(m, fontsize=9)
+    fig.suptitle(f"study {study.name}: what each case costs")
+    fig.tight_layout()
+    fig.savefig(os.path.join(study.directory, "table.png"), dpi=110)
+    plt.close(fig)
+
+
+def slurm_script(study, fracas):
+    os.makedirs(study.directory, exist_ok=True)
+    path = os.path.join(study.directory, "slurm.sh")
+    n = len(study.cases())
+    with open(path, "w") as f:
+        f.write(f"""#!/bin/bash
+# A job array of the {n} cases of study '{study.name}' ({study.path}), written by scripts/study.py.
+#SBATCH --job-name=fracas-{study.name}
+#SBATCH --array=0-{n - 1}
+#SBATCH --ntasks={study.ranks}
+#SBATCH --cpus-per-task={study.threads}
+#SBATCH --output={study.directory}/slurm-%a.out
+set -euo pipefail
+{sys.executable} {os.path.abspath(__file__)} run-case {study.path} "$SLURM_ARRAY_TASK_ID" --fracas {fracas}
+""")
+    os.chmod(path, 0o755)
+    return path
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("command", choices=["run", "slurm", "run-case", "table"])
+    parser.add_argument("study")
+    parser.add_argument("case", nargs="?", type=int)
+    parser.add_argument("--fracas", default=FRACAS)
+    a = parser.parse_args(argv)
+    try:
+        study = Study(a.study)
+        if a.command == "run":
+            todo = [k for k in range(len(study.cases())) if not finished(study, k)]
+            print(f"study {study.name}: {len(study.cases())} cases, {len(study.cases()) - len(todo)} finished, "
+                  f"running {len(todo)}, {study.parallel} at a time")
+            with concurrent.futures.ThreadPoolExecutor(max_workers=study.parallel) as pool:
+                for record in pool.map(lambda k: run_case(study, k, a.fracas), todo):
+                    print(f"case {record['case']} {record['values']}: {record['status']}"
+                          + (f" ({record.get('error')})" if record["status"] != "finished" else ""))
+            rows = table(study)
+            print(f"table: {os.path.join(study.directory, 'table.csv')}")
+            return 0 if all(r["status"] == "finished" for r in rows) else 3
+        if a.command == "run-case":
+            if a.case is None or not 0 <= a.case < len(study.cases()):
+                raise StudyError(f"run-case needs a case number from 0 to {len(study.cases()) - 1}")
+            return 0 if run_case(study, a.case, a.fracas)["status"] == "finished" else 3
+        if a.command == "slurm":
+            print(slurm_script(study, a.fracas))
+            return 0
+        table(study)
+        return 0
+    except (StudyError, ET.ParseError, study_metrics.MetricError) as e:
+        print(f"study: error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

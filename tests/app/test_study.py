@@ -1,0 +1,133 @@
+"""The study driver (scripts/study.py): its metrics on synthetic results with known answers, and a two-case study
+of a quick scene run end to end, resumed, extended by a case, and written as a Slurm job array."""
+import json
+import os
+import subprocess
+import sys
+import unittest
+
+import h5py
+import numpy as np
+
+import harness
+
+SCRIPTS = os.path.join(harness.HERE, "..", "..", "scripts")
+sys.path.insert(0, SCRIPTS)
+import study_metrics  # noqa: E402
+
+R0 = 1194.0
+
+
+def synthetic_results(directory, speed, weakened, broken):
+    """faults.h5 of a 24 km straight fault whose rupture runs at `speed` both ways from x = 0, and traces.h5
+    listing `weakened` interfaces of which the first `broken` broke."""
+    os.makedirs(directory, exist_ok=True)
+    x = np.arange(-12000.0, 12000.1, 100.0)
+    with h5py.File(os.path.join(directory, "faults.h5"), "w") as f:
+        g = f.create_group("fault")
+        g["nodes"] = np.column_stack([x, np.zeros_like(x), x + 12000.0])
+        g["time"] = np.arange(0.0, 5.0, 0.01)
+        g["step"] = np.arange(500)
+        g["rupture_time"] = np.abs(x) / speed
+        g.attrs["rupture_threshold"] = 1e-3
+    with h5py.File(os.path.join(directory, "traces.h5"), "w") as f:
+        f["weakening_time"] = np.linspace(0.1, 1.0, weakened).reshape(-1, 1)
+        f["break_time"] = np.array([0.5 if k < broken else -1.0 for k in range(weakened)]).reshape(-1, 1)
+
+
+class Metrics(harness.WorkDirTest):
+    def test_rupture_time_of_a_front_at_known_speed(self):
+        synthetic_results(self.work, 3000.0, 0, 0)
+        for n in (5, 10):
+            self.assertAlmostEqual(study_metrics.evaluate(f"rupture time at {n} R0", self.work, R0),
+                                   n * R0 / 3000.0, places=9)
+
+    def test_traces_per_km_of_fault(self):
+        synthetic_results(self.work, 3000.0, 36, 12)  # 24 km of fault
+        self.assertAlmostEqual(study_metrics.evaluate("weakened per km", self.work, R0), 1.5, places=12)
+        self.assertAlmostEqual(study_metrics.evaluate("broken per km", self.work, R0), 0.5, places=12)
+
+    def test_a_sub_rayleigh_front_has_no_transition(self):
+        synthetic_results(self.work, 2500.0, 0, 0)
+        self.assertIsNone(study_metrics.evaluate("front transition", self.work, R0))
+
+    def test_an_unknown_metric_is_refused_by_name(self):
+        with self.assertRaisesRegex(study_metrics.MetricError, "'speed of light'"):
+            study_metrics.parse("speed of light")
+
+
+STUDY = """<ParameterList name="Study">
+  <Parameter name="Name" type="string" value="two_sizes"/>
+  <Parameter name="Base scene" type="string" value="{base}"/>
+  <ParameterList name="Sweeps">
+    <ParameterList name="ds">
+      <Parameter name="Path" type="string" value="Mesh->Fine element size"/>
+      <Parameter name="Values" type="Array(double)" value="{{{values}}}"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Set">
+    <Parameter name="Time->End time" type="double" value="3"/>
+    <Parameter name="Output->Interval" type="double" value="3"/>
+  </ParameterList>
+  <Parameter name="Metrics" type="string" value="rupture time at 2 R0{extra}"/>
+  <Parameter name="R0" type="double" value="1194"/>
+  <ParameterList name="Run">
+    <Parameter name="Parallel cases" type="int" value="2"/>
+  </ParameterList>
+</ParameterList>
+"""
+
+
+class Driver(harness.WorkDirTest):
+    def study(self, values, extra=""):
+        base = os.path.abspath(os.path.join(harness.HERE, "..", "..", "input", "planar_s1.0_quick.xml"))
+        return harness.write_scene(self.work, "study.xml", STUDY.format(base=base, values=values, extra=extra))
+
+    def run_study(self, *args):
+        return subprocess.run([sys.executable, os.path.join(SCRIPTS, "study.py"), *args,
+                               "--fracas", harness.options().fracas], capture_output=True, text=True, timeout=600)
+
+    def test_two_cases_run_resume_and_extend(self):
+        path = self.study("460, 345")
+        first = self.run_study("run", path)
+        self.assertEqual(first.returncode, 0, first.stdout + first.stderr)
+        directory = os.path.join(self.work, "studies", "two_sizes")
+        with open(os.path.join(directory, "table.json")) as f:
+            rows = json.load(f)
+        self.assertEqual([r["ds"] for r in rows], [460.0, 345.0])
+        for r in rows:
+            self.assertEqual(r["status"], "finished")
+            self.assertGreater(r["steps"], 0)
+            self.assertGreater(r["loop_wall_s"], 0.0)
+            self.assertTrue(r["commit"])
+            # The rupture reaches 2 R0 (2388 m, 840 m past the patch edge) within the 3 s of the cases.
+            self.assertIsNotNone(r["rupture time at 2 R0"], r)
+            self.assertTrue(0.0 < r["rupture time at 2 R0"] < 3.0, r)
+        self.assertGreater(rows[1]["steps"], rows[0]["steps"], "the finer mesh takes the smaller step")
+        self.assertTrue(os.path.isfile(os.path.join(directory, "table.csv")))
+        self.assertTrue(os.path.isfile(os.path.join(directory, "table.png")))
+        stamps = [os.path.getmtime(os.path.join(directory, f"case_{k}", "case.json")) for k in (0, 1)]
+
+        again = self.run_study("run", path)
+        self.assertIn("2 finished, running 0", again.stdout)
+        self.assertEqual(stamps, [os.path.getmtime(os.path.join(directory, f"case_{k}", "case.json")) for k in (0, 1)])
+
+        grown = self.run_study("run", self.study("460, 345, 690"))
+        self.assertIn("3 cases, 2 finished, running 1", grown.stdout)
+
+        slurm = self.run_study("slurm", path)
+        self.assertEqual(slurm.returncode, 0, slurm.stderr)
+        with open(os.path.join(directory, "slurm.sh")) as f:
+            script = f.read()
+        self.assertIn("#SBATCH --array=0-2", script)  # the grown study: three cases
+        self.assertIn("run-case", script)
+
+    def test_an_unknown_metric_fails_before_any_run(self):
+        result = self.run_study("run", self.study("460", extra=", speed of light"))
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("unknown metric 'speed of light'", result.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.work, "studies")))
+
+
+if __name__ == "__main__":
+    harness.main()

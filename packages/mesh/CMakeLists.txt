@@ -3,6 +3,7 @@
 target_sources(fracas PRIVATE
   DamageZoneSplit.cpp
   MeshOrder.cpp
+  MeshRealization.cpp
   EdgePaths.cpp
   FaultSplit.cpp
   GeneratedMesh.cpp

@@ -4,6 +4,7 @@
 #include "mesh/GeneratedMesh.hpp"
 #include "mesh/MeshFileReader.hpp"
 #include "mesh/MeshOrder.hpp"
+#include "mesh/MeshRealization.hpp"
 #include "mesh/MeshQuality.hpp"
 #include "mesh/MeshSettings.hpp"
 #include "mesh/StructuredMesh.hpp"
@@ -30,6 +31,14 @@ Teuchos::ParameterList meshValidParameters() {
                     "distance from the lines over which the edge length grows linearly from Fine element size "
                     "to Element size; 0 means 3 x Element size; steeper grading gives poorer triangles (generate)",
                     0.0);
+  params::addInt(valid, "Realization", 0,
+                 "0: the mesh as gmsh makes it; N > 0: realization N, a statistically equivalent mesh whose nodes "
+                 "off the boundaries and lines move by random offsets (seed N) of up to Realization amplitude x "
+                 "their shortest edge, so the faults and boundaries stay exactly where they were (generate)",
+                 0);
+  params::addDouble(valid, "Realization amplitude", 0.2, "-",
+                    "largest offset of a realization's nodes, as a fraction of their shortest edge (generate)", 0.0,
+                    0.4);
   params::addString(valid, "File", "",
                     "mesh file (any format gmsh reads, e.g. .msh 2 or 4), relative to the scene file's folder "
                     "unless absolute; its 2-D elements must be 3-node triangles, its 1-D physical groups become "
@@ -53,7 +62,9 @@ MeshData buildMesh(Teuchos::ParameterList& meshList, const std::string& sceneDir
   const std::string source = mesh::validateMeshList(meshList);
   MeshData result;
   if (source == "generate") {
-    result = mesh::generateMesh(mesh::readGenerateSettings(meshList));
+    const mesh::GenerateSettings settings = mesh::readGenerateSettings(meshList);
+    result = mesh::generateMesh(settings);
+    if (settings.realization > 0) perturbFreeNodes(result, settings.realization, settings.realizationAmplitude);
     // gmsh's element order wanders over the domain; a mesh file keeps the user's numbering.
     orderElementsAlongCurve(result);
   } else if (source == "structured") {

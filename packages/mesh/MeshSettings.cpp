@@ -23,7 +23,8 @@ constexpr double maxTriangles = 1e8;
 const std::set<std::string>& parametersUsedBy(const std::string& source) {
   static const std::map<std::string, std::set<std::string>> used = {
       {"generate",
-       {"Source", "x min", "x max", "y min", "y max", "Element size", "Fine element size", "Growth distance", "Lines"}},
+       {"Source", "x min", "x max", "y min", "y max", "Element size", "Fine element size", "Growth distance", "Lines",
+        "Realization", "Realization amplitude"}},
       {"structured", {"Source", "x min", "x max", "y min", "y max", "Element size"}},
       {"file", {"Source", "File"}},
   };
@@ -156,6 +157,8 @@ GenerateSettings readGenerateSettings(const ParameterList& validated) {
   s.growthDistance = validated.get<double>("Growth distance");
   if (s.growthDistance == 0) s.growthDistance = 3 * s.elementSize;
   if (!std::isfinite(s.growthDistance)) throw InputError("'Growth distance' in Scene->Mesh must be finite");
+  s.realization = validated.get<int>("Realization");
+  s.realizationAmplitude = validated.get<double>("Realization amplitude");
   if (validated.isSublist("Lines")) {
     const ParameterList& lines = validated.sublist("Lines");
     for (auto it = lines.begin(); it != lines.end(); ++it) {

@@ -30,6 +30,8 @@ struct GenerateSettings {
   double fineSize;        // on the lines [m]
   double growthDistance;  // distance over which the size grows from fineSize to elementSize [m]
   std::vector<Polyline> lines;
+  int realization = 0;                // 0: gmsh's mesh; N > 0: realization N (MeshRealization.hpp)
+  double realizationAmplitude = 0.2;  // its largest node offset over the shortest edge at the node
 };
 
 struct StructuredSettings {

@@ -33,3 +33,10 @@ fracas_add_test(NAME test_node_order
     test_node_order.cpp
     ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
   LABELS unit mesh)
+
+# Mesh realizations: other interior nodes, the same faults and sides.
+fracas_add_test(NAME test_mesh_realization
+  SOURCES
+    test_mesh_realization.cpp
+    ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+  LABELS unit mesh)

@@ -8,6 +8,9 @@
                            in R0 (transition_measures.peak_rate_handover); None where it does not
     weakened per km        damage-zone interfaces that weakened (D > 0) per km of fault (traces.h5)
     broken per km          the same for the broken ones (D = 1 at both ends)
+    zone width             the 90th percentile of the distance from the fault lines of the weakened interfaces'
+                           midpoints (m): how far from the fault the damage reaches
+    tensile share          the share of the weakened interfaces whose damage last grew mostly in opening (D^T > 0.5)
 """
 import os
 import re
@@ -29,10 +32,11 @@ def parse(metric):
     m = re.fullmatch(r"rupture time at ([0-9.]+) R0", metric)
     if m:
         return "rupture time", float(m.group(1))
-    if metric in ("front transition", "handover", "weakened per km", "broken per km"):
+    if metric in ("front transition", "handover", "weakened per km", "broken per km", "zone width",
+                  "tensile share"):
         return metric, None
     raise MetricError(f"unknown metric '{metric}' (known: rupture time at N R0, front transition, handover, "
-                      "weakened per km, broken per km)")
+                      "weakened per km, broken per km, zone width, tensile share)")
 
 
 def results_directory(case_directory):
@@ -98,6 +102,48 @@ def traces_per_km(results, which):
     return float(np.sum(times >= 0.0)) / (length / 1000.0)
 
 
+def _fault_segments(results):
+    """Every segment of the fault lines in faults.h5, as (start, end) arrays of shape (M, 2)."""
+    starts, ends = [], []
+    with h5py.File(ra.faults_file(results), "r") as f:
+        for name in f:
+            nodes = np.array(f[name]["nodes"])[:, :2]
+            starts.append(nodes[:-1])
+            ends.append(nodes[1:])
+    return np.concatenate(starts), np.concatenate(ends)
+
+
+def distance_to_segments(points, starts, ends):
+    """Distance from each point (N, 2) to the nearest of the segments."""
+    d = ends - starts
+    length2 = np.maximum(np.sum(d * d, axis=1), 1e-300)
+    rel = points[:, None, :] - starts[None, :, :]
+    f = np.clip(np.sum(rel * d[None, :, :], axis=2) / length2[None, :], 0.0, 1.0)
+    nearest = starts[None, :, :] + f[:, :, None] * d[None, :, :]
+    return np.min(np.hypot(points[:, None, 0] - nearest[:, :, 0], points[:, None, 1] - nearest[:, :, 1]), axis=1)
+
+
+def weakened_traces(results):
+    """Midpoints (N, 2) and damage types (N) of the interfaces in traces.h5 that weakened."""
+    with h5py.File(os.path.join(results, "traces.h5"), "r") as f:
+        points = np.array(f["points"]).reshape(-1, 2, 2)
+        weakened = np.array(f["weakening_time"]).ravel() >= 0.0
+        kind = np.array(f["damage_type"]).ravel()
+    return points.mean(axis=1)[weakened], kind[weakened]
+
+
+def zone_width(results):
+    middle, _ = weakened_traces(results)
+    if not len(middle):
+        return None
+    return float(np.percentile(distance_to_segments(middle, *_fault_segments(results)), 90))
+
+
+def tensile_share(results):
+    _, kind = weakened_traces(results)
+    return float(np.mean(kind > 0.5)) if len(kind) else None
+
+
 def evaluate(metric, results, R0):
     kind, argument = parse(metric)
     if kind == "rupture time":
@@ -105,4 +151,8 @@ def evaluate(metric, results, R0):
     if kind in ("front transition", "handover"):
         front, handover = transitions(ra.load_fault(results), R0)
         return front if kind == "front transition" else handover
+    if kind == "zone width":
+        return zone_width(results)
+    if kind == "tensile share":
+        return tensile_share(results)
     return traces_per_km(results, kind.split()[0])

@@ -31,8 +31,14 @@ def synthetic_results(directory, speed, weakened, broken):
         g["rupture_time"] = np.abs(x) / speed
         g.attrs["rupture_threshold"] = 1e-3
     with h5py.File(os.path.join(directory, "traces.h5"), "w") as f:
+        # Interface k: a 50 m segment across x = 100 k - 5000 at y = (k + 1) x 25 m, alternately above and below
+        # the fault; every fourth one tensile.
+        y = np.array([(k + 1) * 25.0 * (1 if k % 2 else -1) for k in range(weakened)])
+        x = 100.0 * np.arange(weakened) - 5000.0
+        f["points"] = np.column_stack([np.repeat(x, 2), np.column_stack([y - 25.0, y + 25.0]).ravel()])
         f["weakening_time"] = np.linspace(0.1, 1.0, weakened).reshape(-1, 1)
         f["break_time"] = np.array([0.5 if k < broken else -1.0 for k in range(weakened)]).reshape(-1, 1)
+        f["damage_type"] = np.array([1.0 if k % 4 == 0 else 0.0 for k in range(weakened)]).reshape(-1, 1)
 
 
 class Metrics(harness.WorkDirTest):
@@ -46,6 +52,12 @@ class Metrics(harness.WorkDirTest):
         synthetic_results(self.work, 3000.0, 36, 12)  # 24 km of fault
         self.assertAlmostEqual(study_metrics.evaluate("weakened per km", self.work, R0), 1.5, places=12)
         self.assertAlmostEqual(study_metrics.evaluate("broken per km", self.work, R0), 0.5, places=12)
+
+    def test_zone_width_and_tensile_share(self):
+        synthetic_results(self.work, 3000.0, 40, 0)  # midpoints 25, 50, ..., 1000 m from the fault
+        expected = np.percentile(25.0 * np.arange(1, 41), 90)
+        self.assertAlmostEqual(study_metrics.evaluate("zone width", self.work, R0), expected, places=9)
+        self.assertAlmostEqual(study_metrics.evaluate("tensile share", self.work, R0), 0.25, places=12)
 
     def test_a_sub_rayleigh_front_has_no_transition(self):
         synthetic_results(self.work, 2500.0, 0, 0)

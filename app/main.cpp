@@ -13,6 +13,7 @@
 #include <mpi.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -44,25 +45,42 @@ int fail(const Teuchos::Comm<int>& comm, const std::string& what, int code) {
   return code;
 }
 
+// Every rank of an mpirun prints its own: only the first speaks, before MPI is up to say which that is.
+bool firstRank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"})
+    if (const char* rank = std::getenv(name)) return std::string(rank) == "0";
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Help and version before Kokkos and MPI start: Kokkos would answer --help with its own pages first.
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      if (firstRank()) std::cout << usage;
+      return 0;
+    }
+    if (arg == "--version") {
+      if (firstRank()) std::cout << "fracas " << FRACAS_VERSION << std::endl;
+      return 0;
+    }
+  }
   Tpetra::ScopeGuard scope(&argc, &argv);
   auto comm = Tpetra::getDefaultComm();
   const bool root = comm->getRank() == 0;
+  auto refuse = [&](const std::string& why) {
+    if (root) std::cerr << "fracas: " << why << "\n" << usage;
+    return 1;
+  };
 
   std::string scenePath;
   bool check = false;
   fracas::driver::RunOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      if (root) std::cout << usage;
-      return 0;
-    } else if (arg == "--version") {
-      if (root) std::cout << "fracas " << FRACAS_VERSION << std::endl;
-      return 0;
-    } else if (arg == "--print-parameters") {
+    if (arg == "--print-parameters") {
       if (root) fracas::driver::writeParameterReference(std::cout, fracas::driver::builtinModules());
       return 0;
     } else if (arg == "--check") {
@@ -71,25 +89,25 @@ int main(int argc, char** argv) {
       options.restart = true;
     } else if (arg == "--quiet") {
       options.quiet = true;
-    } else if (arg == "--stop-after" && i + 1 < argc) {
+    } else if (arg == "--stop-after") {
+      if (i + 1 >= argc) return refuse("--stop-after needs a number of steps >= 0 after it");
       char* end = nullptr;
       const char* count = argv[++i];
       options.stopAfterSteps = std::strtol(count, &end, 10);
-      if (end == count || *end != '\0' || options.stopAfterSteps < 0) {
-        if (root) std::cerr << "fracas: --stop-after needs a number of steps >= 0, not '" << count << "'\n";
-        return 1;
-      }
-    } else if (arg.rfind("--", 0) == 0 || !scenePath.empty()) {
-      if (root) std::cerr << "fracas: unknown argument '" << arg << "'\n" << usage;
-      return 1;
+      if (end == count || *end != '\0' || options.stopAfterSteps < 0)
+        return refuse(std::string("--stop-after needs a number of steps >= 0, not '") + count + "'");
+    } else if (arg.size() > 1 && arg[0] == '-') {
+      return refuse("unknown option '" + arg + "'");
+    } else if (!scenePath.empty()) {
+      return refuse("two scene files given ('" + scenePath + "' and '" + arg + "'): fracas runs one scene");
     } else {
       scenePath = arg;
     }
   }
-  if (scenePath.empty()) {
-    if (root) std::cerr << usage;
-    return 1;
-  }
+  if (scenePath.empty()) return refuse("no scene file given");
+  if (!std::filesystem::is_regular_file(scenePath))
+    return refuse("the scene file '" + scenePath + "' " +
+                  (std::filesystem::exists(scenePath) ? "is not a file (a directory?)" : "does not exist"));
 
   // From here on SIGINT/SIGTERM ask for a clean stop (checkpoint, exit 130) at the next step check.
   fracas::driver::installStopHandlers();

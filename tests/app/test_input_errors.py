@@ -224,6 +224,25 @@ class CommandLine(harness.WorkDirTest):
             self.assertEqual(result.returncode, 1, result.stderr)
             self.assertIn("--stop-after needs a number of steps", result.stderr)
 
+    def test_help_is_fracas_help(self):
+        out = harness.run_fracas(["--help"], cwd=self.work, check=True).stdout
+        self.assertTrue(out.startswith("usage: fracas"), out[:200])
+        self.assertNotIn("Kokkos command line arguments", out)
+
+    def test_each_command_line_mistake_is_named_with_exit_1(self):
+        scene = harness.write_scene(self.work, "s.xml", harness.scene_text("features.xml"))
+        os.makedirs(os.path.join(self.work, "folder"))
+        cases = [(["--stop-after"], "--stop-after needs a number of steps >= 0 after it"),
+                 (["-x", scene], "unknown option '-x'"),
+                 (["folder"], "the scene file 'folder' is not a file"),
+                 (["absent.xml"], "the scene file 'absent.xml' does not exist"),
+                 ([scene, scene], "two scene files given")]
+        for args, message in cases:
+            result = harness.run_fracas(args, cwd=self.work)
+            self.assertEqual(result.returncode, 1, (args, result.stderr))
+            self.assertIn(message, result.stderr, args)
+        self.assertFalse(os.path.exists(os.path.join(self.work, "results")))
+
     def test_check_prints_the_derived_quantities_and_writes_nothing(self):
         path = harness.write_scene(self.work, "s.xml", harness.scene_text("features.xml"))
         out = harness.run_fracas(["--check", path], cwd=self.work, check=True).stdout

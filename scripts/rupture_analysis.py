@@ -371,10 +371,31 @@ def check_scales(scene, fault=None, fracas=FRACAS):
     return out
 
 
+def summary_scales(results, fault=None):
+    """R0 and the wave speeds of `fault` as the run wrote them to its summary.json ("faults"), or None."""
+    folder = results if os.path.isdir(results) else os.path.dirname(os.path.abspath(results))
+    try:
+        with open(os.path.join(folder, "summary.json")) as f:
+            faults = json.load(f).get("faults", {})
+    except (OSError, ValueError):
+        return None
+    entry = faults.get(fault) if fault else (next(iter(faults.values())) if len(faults) == 1 else faults.get("fault"))
+    if not entry:
+        return None
+    return {"R0": entry["R0_m"], "c_s": entry["c_s_m_per_s"], "c_R": entry["c_R_m_per_s"],
+            "c_p": entry["c_p_m_per_s"]}
+
+
 def find_scales(results, fault=None, R0=None, scene=None, fracas=FRACAS):
-    """R0 and wave speeds: --R0 if given; otherwise fracas --check on --scene, or on input/<scene name>.xml
-    (the name from results/summary.json)."""
+    """R0 and wave speeds: --R0 if given; else the run's own summary.json; else fracas --check on --scene, or on
+    input/<scene name>.xml (the name from results/summary.json)."""
     scales = {"c_s": C_S, "c_R": C_R, "c_p": C_P}
+    own = summary_scales(results, fault) if scene is None else None
+    if own is not None:
+        scales.update(own)
+        if R0 is not None:
+            scales["R0"] = R0
+        return scales
     if scene is None and R0 is None:
         try:
             folder = results if os.path.isdir(results) else os.path.dirname(os.path.abspath(results))

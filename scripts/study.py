@@ -215,7 +215,7 @@ def run_case(study, k, fracas):
         record.update(steps=summary["steps"], loop_wall_s=summary["wall_time_s"],
                       updates_per_s=summary["element_updates_per_s"],
                       balance_error=summary["energy_balance_relative_error"])
-        R0 = study.R0 or study_metrics.process_zone(fracas, scene)
+        R0 = study.R0 or study_metrics.process_zone(fracas, scene, results)
         record["metrics"] = {m: study_metrics.evaluate(m, results, R0) for m in study.metrics}
     else:
         record["error"] = (run.stderr.strip().splitlines() or ["(no message)"])[-1]

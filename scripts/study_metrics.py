@@ -47,8 +47,11 @@ def results_directory(case_directory):
     return folder
 
 
-def process_zone(fracas, scene):
-    """R0 (m) of the scene's first fault, from fracas --check."""
+def process_zone(fracas, scene, results=None):
+    """R0 (m) of the scene's first fault: from the run's summary.json, else from fracas --check."""
+    own = ra.summary_scales(results) if results else None
+    if own is not None:
+        return own["R0"]
     out = subprocess.run([fracas, "--check", scene], capture_output=True, text=True, check=True).stdout
     m = re.search(r"^\s+R0\s+([0-9.eE+-]+) m", out, re.M)
     if not m:

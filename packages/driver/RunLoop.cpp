@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace fracas::driver {
@@ -89,8 +90,24 @@ void writeSummary(const std::string& path, const Scene& scene, double wallSecond
   const auto& setup = scene.setupSeconds();
   for (size_t k = 0; k < setup.size(); ++k)
     out << (k ? ", " : "") << "\"" << setup[k].first << "\": " << jsonNumber(setup[k].second);
-  out << "},\n"
-      << "  \"element_updates_per_s\": " << jsonNumber(updatesPerSecond) << ",\n"
+  out << "},\n";
+  // Modules' numbers, grouped: "faults": {"fault": {"R0_m": ...}}.
+  std::map<std::string, std::vector<Module::SummaryNumbers>> groups;
+  for (const auto& m : scene.integrator().modules()) {
+    auto numbers = m->summaryNumbers();
+    if (!numbers.group.empty()) groups[numbers.group].push_back(std::move(numbers));
+  }
+  for (const auto& [group, members] : groups) {
+    out << "  \"" << group << "\": {";
+    for (size_t k = 0; k < members.size(); ++k) {
+      out << (k ? ", " : "") << "\"" << members[k].name << "\": {";
+      for (size_t j = 0; j < members[k].values.size(); ++j)
+        out << (j ? ", " : "") << "\"" << members[k].values[j].first << "\": " << jsonNumber(members[k].values[j].second);
+      out << "}";
+    }
+    out << "},\n";
+  }
+  out << "  \"element_updates_per_s\": " << jsonNumber(updatesPerSecond) << ",\n"
       << "  \"max_speed_m_per_s\": " << jsonNumber(maxSpeed) << ",\n"
       << "  \"peak_max_speed_m_per_s\": " << jsonNumber(peaks.maxSpeed) << ",\n"
       << "  \"energy_balance_relative_error\": " << jsonNumber(balanceError) << ",\n"

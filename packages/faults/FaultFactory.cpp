@@ -92,8 +92,9 @@ std::vector<double> peakFriction(const FaultSpec& spec, const std::vector<FaultN
   return fs;
 }
 
-// The --check lines of a fault held by `method`, whose `nodes` are its `what` (split nodes, points).
-std::vector<std::pair<std::string, std::string>> derivedQuantities(const FaultSpec& spec,
+// The --check lines of a fault held by `method`, whose `nodes` are its `what` (split nodes, points); also sets
+// spec.scales, the same numbers for summary.json.
+std::vector<std::pair<std::string, std::string>> derivedQuantities(FaultSpec& spec,
                                                                    const std::vector<FaultNode>& nodes,
                                                                    const FactoryContext& context,
                                                                    const std::string& method, const std::string& what) {
@@ -107,6 +108,9 @@ std::vector<std::pair<std::string, std::string>> derivedQuantities(const FaultSp
   const double ds = length / nodes.size();
   const double perR0 = s.processZone / ds;
   const double cs = m.sWaveSpeed();
+  spec.scales = {{"R0_m", s.processZone}, {"L_c_m", s.nucleationLength}, {"L_trans_m", s.transitionLength},
+                 {"S", s.sRatio}, {"c_s_m_per_s", cs}, {"c_R_m_per_s", rayleighRatio(m.poissonsRatio) * cs},
+                 {"c_p_m_per_s", m.pWaveSpeed()}, {"ds_m", ds}};
   std::vector<std::pair<std::string, std::string>> d = {
       {"fault", spec.name + " (" + method + "), " + std::to_string(nodes.size()) + " " + what},
       {"  sigma_n, tau0", number(-sigmaN / 1e6, "MPa") + ", " + number(std::abs(tau0) / 1e6, "MPa")},

@@ -21,6 +21,7 @@ class FaultModule : public Module {
   void openOutput(const std::string& directory, long resumeAfterStep) override;
   void writeOutput(const StepState& state, long step, bool last) override;
   std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
+  SummaryNumbers summaryNumbers() const override { return {"faults", spec_.name, spec_.scales}; }
 
   // Owned values, entity-major over the owned nodes (plus nodes carry them, others 0): slip, slip rate, shear
   // traction (the shear stress the fault carries, sigma0 . n . t when locked), normal traction (tension

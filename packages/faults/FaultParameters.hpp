@@ -3,6 +3,8 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace fracas::faults {
 
@@ -22,6 +24,8 @@ struct FaultSpec {
   double outputInterval;     // [s] between fault time-series records; 0: every output interval of the scene
   double ruptureThreshold;   // [m/s] slip rate that marks the rupture time
   NucleationPatch nucleation;
+  // Derived at set-up (FaultFactory), for summary.json: R0, L_c, L_trans [m], S, wave speeds [m/s], ds [m].
+  std::vector<std::pair<std::string, double>> scales;
 };
 
 Teuchos::ParameterList faultValidParameters();

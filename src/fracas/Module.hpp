@@ -101,6 +101,14 @@ class Module {
   // What the module's arrays take on this rank, for --check.
   virtual MemoryUse memoryUse() const { return {}; }
 
+  // Numbers for summary.json, as {group, {(name, value)}}: a fault's derived scales under "faults"->its name, so
+  // scripts read them from the run instead of asking an executable. Empty group: none.
+  struct SummaryNumbers {
+    std::string group, name;
+    std::vector<std::pair<std::string, double>> values;
+  };
+  virtual SummaryNumbers summaryNumbers() const { return {}; }
+
   // Derived quantities for --check, as (name, value with unit) lines; warnings start with "WARNING".
   virtual std::vector<std::pair<std::string, std::string>> derivedQuantities() const { return {}; }
 };

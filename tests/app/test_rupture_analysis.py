@@ -255,5 +255,16 @@ class TransitionMeasures(unittest.TestCase):
         self.assertAlmostEqual(ratio[1], 12e6 / 18e6, places=12)
 
 
+class ScalesFromTheRun(unittest.TestCase):
+    def test_r0_and_speeds_come_from_summary_json_without_an_executable(self):
+        with tempfile.TemporaryDirectory() as work:
+            with open(os.path.join(work, "summary.json"), "w") as f:
+                f.write('{"faults": {"main": {"R0_m": 777.5, "c_s_m_per_s": 3000, "c_R_m_per_s": 2760, '
+                        '"c_p_m_per_s": 5200}}}')
+            scales = ra.find_scales(work, fracas="/nonexistent/fracas")
+            self.assertEqual((scales["R0"], scales["c_s"], scales["c_R"], scales["c_p"]), (777.5, 3000, 2760, 5200))
+            self.assertEqual(ra.find_scales(work, R0=1000.0, fracas="/nonexistent/fracas")["R0"], 1000.0)
+
+
 if __name__ == "__main__":
     unittest.main()

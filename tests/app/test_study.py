@@ -82,7 +82,6 @@ STUDY = """<ParameterList name="Study">
     <Parameter name="Output->Interval" type="double" value="3"/>
   </ParameterList>
   <Parameter name="Metrics" type="string" value="rupture time at 2 R0{extra}"/>
-  <Parameter name="R0" type="double" value="1194"/>
   <ParameterList name="Run">
     <Parameter name="Parallel cases" type="int" value="2"/>
   </ParameterList>
@@ -114,7 +113,7 @@ class Driver(harness.WorkDirTest):
             self.assertTrue(r["commit"])
             # The rupture reaches 2 R0 (2388 m, 840 m past the patch edge) within the 3 s of the cases.
             self.assertIsNotNone(r["rupture time at 2 R0"], r)
-            self.assertTrue(0.0 < r["rupture time at 2 R0"] < 3.0, r)
+            self.assertTrue(0.0 < r["rupture time at 2 R0"] < 3.0, r)  # R0 from the run's summary.json
         self.assertGreater(rows[1]["steps"], rows[0]["steps"], "the finer mesh takes the smaller step")
         self.assertTrue(os.path.isfile(os.path.join(directory, "table.csv")))
         self.assertTrue(os.path.isfile(os.path.join(directory, "table.png")))

@@ -461,6 +461,8 @@ def print_transition_measures(fault, res, R0, c_s, static_friction):
         min_drop = max(3 * fault.output_interval, 0.1 * R0 / c_s)
         ratio = tm.peak_stress_ratio(fault.time, fault.shear_traction, fault.normal_traction, fault.rupture_time,
                                      static_friction)
+        wave = tm.wave_peak_ratio(fault.time, fault.shear_traction, fault.normal_traction, fault.rupture_time,
+                                  static_friction)
     for sign, label in ((+1, "+"), (-1, "-")):
         side = res["sides"][sign]
         # The nucleation patch fails at once, by construction: only what ruptured later counts.
@@ -476,8 +478,10 @@ def print_transition_measures(fault, res, R0, c_s, static_friction):
         for k in (10.0, 20.0, 30.0):
             j = np.searchsorted(side["r"], k * R0)
             if j < len(side["r"]):
+                w = wave[side["index"][j]]
                 print(f"peak shear stress / f_s sigma_n before the front at {label}{k:g} R0: "
-                      f"{ratio[side['index'][j]]:.4f}")
+                      f"{ratio[side['index'][j]]:.4f}; the waves' peak ahead of the tip's rise: "
+                      + (f"{w:.4f}" if np.isfinite(w) else "none (no dip)"))
 
 
 if __name__ == "__main__":

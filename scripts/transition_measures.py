@@ -9,7 +9,13 @@
   with distance; where the peak jumps to the leading front the delay collapses. The handover is the node after
   the largest drop of that delay between neighbours, if the drop exceeds `min_drop`; None otherwise (one front).
 - peak_stress_ratio: at a node, the largest |shear traction| / (f_s |normal traction|) before its rupture time:
-  how near to its strength the stress ahead of the front came (1 at failure).
+  how near to its strength the stress ahead of the front came (1 at failure).  Recorded at every step it tends
+  to 1 at any node the crack tip reaches (the stress rises to the strength just before the node slips), so it
+  measures the sampling as much as the stress.
+- wave_peak_ratio: at a node, the same ratio's largest value before the last dip of its history ahead of the
+  rupture time, i.e. the peak carried ahead of the front by the waves (the one that nucleates a daughter crack
+  when it reaches 1, Andrews 1976), without the crack tip's own final rise; nan where the history has no dip of
+  at least `min_dip` before the tip's rise (one rising front, as ahead of a supershear front).
 
 All take along-fault distances from the hypocentre on one side, sorted outwards."""
 import numpy as np
@@ -53,3 +59,21 @@ def peak_stress_ratio(time, shear, normal, rupture_time, static_friction):
     t_r = np.asarray(rupture_time, float)
     before = time[:, None] < np.where(t_r >= 0, t_r, np.inf)[None, :]
     return np.where(before, ratio, 0.0).max(axis=0)
+
+
+def wave_peak_ratio(time, shear, normal, rupture_time, static_friction, min_dip=0.01):
+    """Per node: the largest ratio before the last local minimum preceding the rupture time, if the history dips
+    by at least min_dip from that peak to that minimum; nan otherwise (and where the node never ruptured)."""
+    time = np.asarray(time, float)
+    ratio = np.abs(np.asarray(shear, float)) / (static_friction * np.abs(np.asarray(normal, float)) + 1e-300)
+    out = np.full(ratio.shape[1], np.nan)
+    for j, t_r in enumerate(np.asarray(rupture_time, float)):
+        if not t_r >= 0:
+            continue
+        q = ratio[time < t_r, j]
+        i = len(q) - 1
+        while i > 0 and q[i - 1] <= q[i]:  # back down the tip's final rise to the dip
+            i -= 1
+        if i > 0 and q[:i].max() - q[i] >= min_dip:
+            out[j] = q[:i].max()
+    return out

@@ -254,6 +254,19 @@ class TransitionMeasures(unittest.TestCase):
         self.assertAlmostEqual(ratio[0], (10e6 + 4e6 * time[time < 1.5][-1]) / 18e6, places=12)
         self.assertAlmostEqual(ratio[1], 12e6 / 18e6, places=12)
 
+    def test_wave_peak_ratio_leaves_out_the_tip_and_needs_a_dip(self):
+        time = np.linspace(0.0, 3.0, 301)
+        normal = -30e6 * np.ones((len(time), 3))
+        wave = 12e6 + 5e6 * np.exp(-((time - 1.0) / 0.2) ** 2)  # peak 17 MPa at 1 s, then back towards 12
+        tip = 12e6 + 5.9e6 * np.exp(-(2.5 - time) / 0.1)  # the crack tip's rise to 17.9 MPa at 2.5 s
+        shear = np.column_stack([wave + tip - 12e6, 12e6 + 5e6 * time / 3.0, wave + tip - 12e6])
+        ratio = tm.wave_peak_ratio(time, shear, normal, np.array([2.5, 2.5, -1.0]), 0.6)
+        self.assertAlmostEqual(ratio[0], shear[np.argmin(np.abs(time - 1.0)), 0] / 18e6, places=3)
+        self.assertTrue(np.isnan(ratio[1]))  # one monotonic rise: no wave-borne peak apart from the tip
+        self.assertTrue(np.isnan(ratio[2]))  # never ruptured
+        # peak_stress_ratio takes the tip's last record instead, which is higher.
+        self.assertGreater(tm.peak_stress_ratio(time, shear, normal, np.array([2.5, 2.5, -1.0]), 0.6)[0], ratio[0])
+
 
 if __name__ == "__main__":
     unittest.main()

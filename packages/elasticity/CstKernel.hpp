@@ -89,6 +89,9 @@ struct CstForceKernel {
   ElasticConstants constants;
   Slots cornerForces;   // slot 3 e + corner
   Kokkos::View<double*, MemSpace> viscousPower;  // per element, written with stiffness damping only
+  // Per element beta [s] where the damping acts only in a layer (Elasticity->Stiffness damping half width);
+  // empty: constants.stiffnessDamping in every element.
+  Kokkos::View<const double*, MemSpace> elementDamping = {};
 
   KOKKOS_INLINE_FUNCTION void operator()(const int e) const {
     double g[3][2];
@@ -97,7 +100,8 @@ struct CstForceKernel {
     const ElementStrain s = elementStrain(g, n, u);
     double S[3];
     referenceStateStress(constants, s.E, S);
-    if (constants.stiffnessDamping > 0.0) {
+    const double beta = elementDamping.extent(0) ? elementDamping(e) : constants.stiffnessDamping;
+    if (beta > 0.0) {
       // dE/dt = sym(F^T dF/dt)
       double Fdot[2][2];
       for (int i = 0; i < 2; ++i)
@@ -112,8 +116,8 @@ struct CstForceKernel {
                                      Fdot[1][0] * F[1][1])};
       double Sv[3];
       hookeStress(constants, Edot, Sv);
-      for (int k = 0; k < 3; ++k) S[k] += constants.stiffnessDamping * Sv[k];
-      viscousPower(e) = area(e) * constants.stiffnessDamping *
+      for (int k = 0; k < 3; ++k) S[k] += beta * Sv[k];
+      viscousPower(e) = area(e) * beta *
                         (Sv[0] * Edot[0] + Sv[1] * Edot[1] + 2.0 * Sv[2] * Edot[2]);
     }
     double P[2][2];

@@ -7,6 +7,7 @@
 #include "fracas/ViewHelpers.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace fracas::elasticity {
@@ -18,6 +19,11 @@ Teuchos::ParameterList elasticityValidParameters() {
   params::addDouble(valid, "Stiffness damping", 0.0, "s",
                     "Stiffness-proportional (Rayleigh) damping beta: element stress += beta C : dE/dt. Shortens "
                     "the stable time step.",
+                    0.0);
+  params::addDouble(valid, "Stiffness damping half width", 0.0, "m",
+                    "0: the stiffness damping acts in every element; > 0: only in the elements whose centroid lies "
+                    "within this distance of the mesh lines (Scene->Mesh->Lines, the faults), a layer along them; "
+                    "only those elements then shorten the stable time step.",
                     0.0);
   return valid;
 }
@@ -37,7 +43,11 @@ void ElasticityModule::setup(const SetupContext& context) {
   auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->elementNodes());
   auto X = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->coordinates());
   auto gids = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->elementGlobalIds());
-  double omega2Max = 0.0;
+  const bool layer = !damping_.stiffnessDampedElements.empty();
+  elementDamping_ = Kokkos::View<double*, MemSpace>("element stiffness damping", layer ? ne : 0);
+  auto beta = Kokkos::create_mirror_view(elementDamping_);
+  double omega2Max = 0.0, omega2MaxDamped = 0.0;  // over all elements, over the damped ones
+  long long dampedCount = 0;
   for (LO e = 0; e < ne; ++e) {
     const double x[3] = {X(nodes(e, 0), 0), X(nodes(e, 1), 0), X(nodes(e, 2), 0)};
     const double y[3] = {X(nodes(e, 0), 1), X(nodes(e, 1), 1), X(nodes(e, 2), 1)};
@@ -56,21 +66,42 @@ void ElasticityModule::setup(const SetupContext& context) {
       g(e, a, 1) = ge[a][1];
     }
     area(e) = 0.5 * twiceArea;
-    omega2Max = std::max(omega2Max, maxElementOmegaSquared(ge, area(e), constants_.lambda, constants_.mu, density_));
+    const double w2 = maxElementOmegaSquared(ge, area(e), constants_.lambda, constants_.mu, density_);
+    omega2Max = std::max(omega2Max, w2);
+    const bool damped = !layer || damping_.stiffnessDampedElements.at(gids(e));
+    if (damped) omega2MaxDamped = std::max(omega2MaxDamped, w2);
+    if (layer) beta(e) = damped ? damping_.stiffnessProportional : 0.0;
+  }
+  Kokkos::deep_copy(elementDamping_, beta);
+  if (layer) {
+    const auto ownedHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->ownedElements());
+    for (size_t k = 0; k < ownedHost.extent(0); ++k) dampedCount += beta(ownedHost(k)) > 0.0;
   }
   Kokkos::deep_copy(geometry_.gradN, g);
   Kokkos::deep_copy(geometry_.area, area);
   cornerForces_ = Kokkos::View<double* [2], MemSpace>("corner forces", 3 * ne);
 
-  double omegaMax = std::sqrt(omega2Max);
-  // Every rank must agree on the step: take the global maximum frequency.
-  double globalOmega = omegaMax;
-  Teuchos::reduceAll(*mesh_->comm(), Teuchos::REDUCE_MAX, 1, &omegaMax, &globalOmega);
-  const double xi = 0.5 * damping_.stiffnessProportional * globalOmega;
-  limit_.dt = 2.0 / globalOmega * (std::sqrt(1.0 + xi * xi) - xi);
+  // Every rank must agree on the step: take the global maximum frequencies. The step is the smaller of the
+  // undamped limit 2 / w over all elements and the damped one over the damped elements (the same element set
+  // without a layer); each is decreasing in w, so the highest frequency of each set bounds it.
+  const double omegaMax[2] = {std::sqrt(omega2Max), std::sqrt(omega2MaxDamped)};
+  double globalOmega[2] = {omegaMax[0], omegaMax[1]};
+  Teuchos::reduceAll(*mesh_->comm(), Teuchos::REDUCE_MAX, 2, omegaMax, globalOmega);
+  const double xi = 0.5 * damping_.stiffnessProportional * globalOmega[1];
+  const double dampedLimit = globalOmega[1] > 0.0 ? 2.0 / globalOmega[1] * (std::sqrt(1.0 + xi * xi) - xi)
+                                                  : std::numeric_limits<double>::infinity();
+  limit_.dt = std::min(2.0 / globalOmega[0], dampedLimit);
   std::ostringstream why;
-  why << "elastic: highest element frequency " << globalOmega << " rad/s";
-  if (xi > 0.0) why << ", stiffness damping ratio " << xi << " at it";
+  why << "elastic: highest element frequency " << globalOmega[0] << " rad/s";
+  if (xi > 0.0) {
+    why << ", stiffness damping ratio " << xi << " at " << (layer ? "the damping layer's highest, " : "it");
+    if (layer) why << globalOmega[1] << " rad/s";
+  }
+  if (layer) {
+    long long total = 0;
+    Teuchos::reduceAll(*mesh_->comm(), Teuchos::REDUCE_SUM, 1, &dampedCount, &total);
+    why << "; stiffness damping in " << total << " elements of the layer";
+  }
   limit_.reason = why.str();
 
   const LO nOwned = mesh_->numOwnedNodes();
@@ -127,7 +158,7 @@ TimeStepLimit ElasticityModule::stableTimeStep() const { return limit_; }
 void ElasticityModule::addForces(const StepState& state, NodalView forceOwned) {
   CstForceKernel<ExecSpace, MemSpace, ConstNodalView> kernel{
       mesh_->elementNodes(), geometry_.gradN, geometry_.area, state.displacementOverlap,
-      state.velocityOverlap, constants_,      cornerForces_,  viscousPower_};
+      state.velocityOverlap, constants_,      cornerForces_,  viscousPower_,  elementDamping_};
   kernel.run(mesh_->numLocalElements());
   gatherSlots(mesh_->elementCornerGather(), cornerForces_, forceOwned);
 }

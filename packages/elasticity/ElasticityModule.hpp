@@ -5,17 +5,23 @@
 // Damping (both off by default):
 //   mass-proportional       f = -alpha M v                 ("Mass damping" alpha [1/s]), integrated implicitly;
 //   stiffness-proportional  S += beta C : dE/dt            ("Stiffness damping" beta [s]), explicit, so it
-//                           shortens the stable step to 2/w (sqrt(1 + xi^2) - xi), xi = beta w / 2.
+//                           shortens the stable step to 2/w (sqrt(1 + xi^2) - xi), xi = beta w / 2; with
+//                           "Stiffness damping half width" > 0 it acts only in the elements whose centroid lies
+//                           within that distance of the mesh lines (the faults), and only they shorten the step.
 #include "elasticity/CstKernel.hpp"
 #include "fracas/Module.hpp"
 
 #include <Teuchos_ParameterList.hpp>
+
+#include <vector>
 
 namespace fracas::elasticity {
 
 struct DampingParameters {
   double massProportional = 0.0;       // alpha [1/s]
   double stiffnessProportional = 0.0;  // beta [s]
+  // Per global element id: whether the stiffness damping acts there; empty: everywhere.
+  std::vector<char> stiffnessDampedElements;
 };
 
 Teuchos::ParameterList elasticityValidParameters();
@@ -45,6 +51,7 @@ class ElasticityModule : public Module {
   ElementGeometry<MemSpace> geometry_;
   Kokkos::View<double* [2], MemSpace> cornerForces_;
   Kokkos::View<double*, MemSpace> viscousPower_;        // per local element, stiffness damping only
+  Kokkos::View<double*, MemSpace> elementDamping_;      // per local element beta, with a damping layer only
   Kokkos::View<double*, MemSpace> viscousDissipation_;  // per owned element, accumulated
   Kokkos::View<double*, MemSpace> massDampingDissipation_;  // per owned node, accumulated
   Kokkos::View<double*, MemSpace> mass_;                // per owned node (for mass damping)

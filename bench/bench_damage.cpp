@@ -118,11 +118,3 @@ BENCHMARK(NoZoneWithContactSearch)->Arg(100)->Arg(300)->Unit(benchmark::kMicrose
 BENCHMARK(BandZone)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BandZoneWithBrokenInterfaceSearch)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ZoneEverywhere)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
-
-int main(int argc, char** argv) {
-  Tpetra::ScopeGuard scope(&argc, &argv);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

@@ -78,11 +78,3 @@ void WholeStep(benchmark::State& state) {
 
 BENCHMARK(ElementForces)->Arg(50)->Arg(200)->Arg(500)->Unit(benchmark::kMicrosecond);
 BENCHMARK(WholeStep)->Arg(50)->Arg(200)->Arg(500)->Unit(benchmark::kMicrosecond);
-
-int main(int argc, char** argv) {
-  Tpetra::ScopeGuard scope(&argc, &argv);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

@@ -171,11 +171,3 @@ BENCHMARK(Triad)->Arg(1 << 24)->Unit(benchmark::kMillisecond);
 // 121 x 121 cells: 29 282 elements and 43 681 interfaces, the size of the paper-size damage scene.
 BENCHMARK(PlainFdemStep)->Arg(121)->Arg(300)->Unit(benchmark::kMicrosecond);
 BENCHMARK(FracasStep)->Unit(benchmark::kMicrosecond);
-
-int main(int argc, char** argv) {
-  Tpetra::ScopeGuard scope(&argc, &argv);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

@@ -25,10 +25,7 @@ std::vector<char> layer(const MeshData& mesh, double halfWidth) {
   std::vector<char> damped(mesh.triangles.size(), 0);
   bool any = false;
   for (size_t e = 0; e < damped.size(); ++e) {
-    const auto& t = mesh.triangles[e];
-    double c[2] = {0.0, 0.0};
-    for (int a = 0; a < 3; ++a)
-      for (int d = 0; d < 2; ++d) c[d] += mesh.nodes[t[a]][d] / 3.0;
+    const auto c = centroid(mesh, e);
     damped[e] = inside(c[0], c[1]);
     any = any || damped[e];
   }

@@ -87,9 +87,8 @@ DamageZone splitDamageZone(MeshData& mesh, const std::function<bool(double x, do
   DamageZone zone;
   zone.inside.resize(triangleCount, 0);
   for (size_t t = 0; t < triangleCount; ++t) {
-    double x = 0, y = 0;
-    for (long long n : before[t]) x += mesh.nodes[n][0], y += mesh.nodes[n][1];
-    zone.inside[t] = inZone(x / 3, y / 3) ? 1 : 0;
+    const auto c = centroid(mesh, t);
+    zone.inside[t] = inZone(c[0], c[1]) ? 1 : 0;
   }
 
   // Everything below is decided on the unchanged mesh, then applied.

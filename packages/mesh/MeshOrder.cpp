@@ -24,12 +24,10 @@ uint32_t spread(uint32_t x) {
 void orderElementsAlongCurve(MeshData& mesh) {
   const size_t n = mesh.triangles.size();
   if (n == 0) return;
-  std::vector<std::array<double, 2>> centroid(n, {0.0, 0.0});
-  for (size_t t = 0; t < n; ++t)
-    for (int c = 0; c < 2; ++c)
-      for (long long v : mesh.triangles[t]) centroid[t][c] += mesh.nodes[v][c] / 3.0;
-  std::array<double, 2> low = centroid[0], high = low;
-  for (const auto& p : centroid)
+  std::vector<std::array<double, 2>> centre(n);
+  for (size_t t = 0; t < n; ++t) centre[t] = centroid(mesh, t);
+  std::array<double, 2> low = centre[0], high = low;
+  for (const auto& p : centre)
     for (int c = 0; c < 2; ++c) {
       low[c] = std::min(low[c], p[c]);
       high[c] = std::max(high[c], p[c]);
@@ -39,7 +37,7 @@ void orderElementsAlongCurve(MeshData& mesh) {
     uint32_t cell[2];
     for (int c = 0; c < 2; ++c) {
       const double span = high[c] > low[c] ? high[c] - low[c] : 1.0;
-      cell[c] = static_cast<uint32_t>(std::min(65535.0, (centroid[t][c] - low[c]) / span * 65536.0));
+      cell[c] = static_cast<uint32_t>(std::min(65535.0, (centre[t][c] - low[c]) / span * 65536.0));
     }
     key[t] = spread(cell[0]) | (spread(cell[1]) << 1);
   }

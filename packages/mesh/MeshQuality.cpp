@@ -48,8 +48,7 @@ MeshQuality checkMesh(const MeshData& mesh) {
   bool firstBadInverted = false;
   for (size_t e = 0; e < mesh.triangles.size(); ++e) {
     const auto& t = mesh.triangles[e];
-    const auto &a = mesh.nodes[t[0]], &b = mesh.nodes[t[1]], &c = mesh.nodes[t[2]];
-    const double area = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    const double area = signedArea(mesh, e);
     double squares[3];
     for (int k = 0; k < 3; ++k) {
       const auto &p = mesh.nodes[t[k]], &r = mesh.nodes[t[(k + 1) % 3]];
@@ -71,7 +70,7 @@ MeshQuality checkMesh(const MeshData& mesh) {
     if (quality < q.minQuality) {
       q.minQuality = quality;
       q.worstElement = static_cast<long long>(e);
-      q.worstCentroid = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3};
+      q.worstCentroid = centroid(mesh, e);
     }
     q.minEdge = std::min(q.minEdge, std::sqrt(shortest2));
     q.maxEdge = std::max(q.maxEdge, std::sqrt(longest2));

@@ -20,11 +20,6 @@ struct SplitMix64 {
   double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
 };
 
-double signedArea(const MeshData& m, const std::array<long long, 3>& t) {
-  const auto &a = m.nodes[t[0]], &b = m.nodes[t[1]], &c = m.nodes[t[2]];
-  return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
-}
-
 }  // namespace
 
 void perturbFreeNodes(MeshData& mesh, uint64_t seed, double amplitude) {
@@ -44,7 +39,7 @@ void perturbFreeNodes(MeshData& mesh, uint64_t seed, double amplitude) {
     double shortest = INFINITY;
     std::vector<double> before;
     for (size_t t : around[v]) {
-      before.push_back(signedArea(mesh, mesh.triangles[t]));
+      before.push_back(signedArea(mesh, t));
       for (long long w : mesh.triangles[t])
         if (w != static_cast<long long>(v))
           shortest = std::min(shortest, std::hypot(mesh.nodes[w][0] - mesh.nodes[v][0],
@@ -56,7 +51,7 @@ void perturbFreeNodes(MeshData& mesh, uint64_t seed, double amplitude) {
       mesh.nodes[v] = {home[0] + scale * std::cos(angle), home[1] + scale * std::sin(angle)};
       bool fine = true;
       for (size_t k = 0; k < around[v].size() && fine; ++k)
-        fine = signedArea(mesh, mesh.triangles[around[v][k]]) > before[k] / 3.0;
+        fine = signedArea(mesh, around[v][k]) > before[k] / 3.0;
       if (fine) break;
       mesh.nodes[v] = home;
     }

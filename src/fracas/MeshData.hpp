@@ -37,4 +37,19 @@ struct MeshData {
   std::vector<InterfaceEdge> interfaces;
 };
 
+// The centroid of triangle t: every test of "which elements lie where" (damage zone, damping layer, memory order)
+// uses this one, so they agree on the elements near a boundary.
+inline std::array<double, 2> centroid(const MeshData& mesh, size_t t) {
+  double x = 0.0, y = 0.0;
+  for (long long n : mesh.triangles[t]) x += mesh.nodes[n][0], y += mesh.nodes[n][1];
+  return {x / 3, y / 3};
+}
+
+// The signed area of triangle t (> 0 counter-clockwise) [m^2].
+inline double signedArea(const MeshData& mesh, size_t t) {
+  const auto& v = mesh.triangles[t];
+  const auto &a = mesh.nodes[v[0]], &b = mesh.nodes[v[1]], &c = mesh.nodes[v[2]];
+  return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+}
+
 }  // namespace fracas

@@ -12,16 +12,10 @@ namespace fracas::test {
 namespace {
 
 MeshData realization(int seed) {
-  Teuchos::ParameterList list("Mesh");
-  list.set("Source", std::string("generate"));
-  list.set("x min", -3000.0);
-  list.set("x max", 3000.0);
-  list.set("y min", -2000.0);
-  list.set("y max", 2000.0);
-  list.set("Element size", 400.0);
+  auto list = rectangleList("generate", 6000.0, 4000.0, 400.0);
   list.set("Fine element size", 100.0);
   list.set("Realization", seed);
-  addLine(list, "fault", {{-2000, 0}, {0, 300}, {2000, 0}});
+  addLine(list, "fault", {{1000, 2000}, {3000, 2300}, {5000, 2000}});
   return buildMesh(list, "");
 }
 
@@ -63,11 +57,7 @@ TEST(MeshRealization, OtherNodesSameFaultAndSidesValidTriangles) {
 }
 
 TEST(MeshRealization, OnlyForGeneratedMeshes) {
-  Teuchos::ParameterList list("Mesh");
-  list.set("Source", std::string("structured"));
-  list.set("x max", 1000.0);
-  list.set("y max", 1000.0);
-  list.set("Element size", 100.0);
+  auto list = rectangleList("structured", 1000.0, 1000.0, 100.0);
   list.set("Realization", 3);
   EXPECT_THROW(buildMesh(list, ""), InputError);
 }

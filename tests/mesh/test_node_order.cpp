@@ -1,6 +1,7 @@
 // The memory order of the mesh. Elements along a space-filling curve: the same triangles, each next to its
 // neighbours in memory. Nodes by first use: the mesh is the same mesh (every triangle, boundary, line, tie and
 // interface names the same points as before), and the nodes now come in the order the elements first use them.
+#include "MeshTestSupport.hpp"
 #include "mesh/DamageZoneSplit.hpp"
 #include "mesh/MeshBuilder.hpp"
 #include "mesh/MeshOrder.hpp"
@@ -13,25 +14,18 @@
 namespace fracas::test {
 namespace {
 
-// A generated mesh with a damage band around y = 0 (its node copies appended at the end of the node list) and a
-// tie, as a fault split would add.
+// A structured mesh with a damage band around y = 1000 m (its node copies appended at the end of the node list)
+// and a tie, as a fault split would add.
 MeshData zoneMesh() {
-  Teuchos::ParameterList list("Mesh");
-  list.set("Source", std::string("structured"));
-  list.set("x min", -1000.0);
-  list.set("x max", 1000.0);
-  list.set("y min", -1000.0);
-  list.set("y max", 1000.0);
-  list.set("Element size", 100.0);
+  auto list = rectangleList("structured", 2000.0, 2000.0, 100.0);
   MeshData mesh = buildMesh(list, "");
-  const DamageZone zone = splitDamageZone(mesh, [](double, double y) { return std::abs(y) < 300.0; });
+  const DamageZone zone = splitDamageZone(mesh, [](double, double y) { return std::abs(y - 1000.0) < 300.0; });
   mesh.interfaces = zone.interfaces;
   mesh.tiedNodes.push_back({mesh.triangles.back()[0], mesh.triangles.front()[1]});
   mesh.lines["diagonal"].push_back({mesh.triangles[7][0], mesh.triangles[7][1]});
   return mesh;
 }
 
-using Point = std::array<double, 2>;
 Point at(const MeshData& m, long long v) { return m.nodes.at(v); }
 
 TEST(NodeOrder, EveryListNamesTheSamePointsAndNodesComeInFirstUse) {
@@ -69,27 +63,15 @@ TEST(NodeOrder, EveryListNamesTheSamePointsAndNodesComeInFirstUse) {
 }
 
 MeshData generated() {
-  Teuchos::ParameterList list("Mesh");
-  list.set("Source", std::string("generate"));
-  list.set("x min", -5000.0);
-  list.set("x max", 5000.0);
-  list.set("y min", -5000.0);
-  list.set("y max", 5000.0);
-  list.set("Element size", 200.0);
+  auto list = rectangleList("generate", 10000.0, 10000.0, 200.0);
   return buildMesh(list, "");
 }
 
 // Mean distance between the centroids of consecutive triangles, over the mean edge length.
 double stride(const MeshData& m) {
-  auto centroid = [&](size_t t) {
-    std::array<double, 2> c{0.0, 0.0};
-    for (long long v : m.triangles[t])
-      for (int d = 0; d < 2; ++d) c[d] += m.nodes[v][d] / 3.0;
-    return c;
-  };
   double step = 0.0, edge = 0.0;
   for (size_t t = 0; t < m.triangles.size(); ++t) {
-    if (t > 0) step += std::hypot(centroid(t)[0] - centroid(t - 1)[0], centroid(t)[1] - centroid(t - 1)[1]);
+    if (t > 0) step += distance(centroid(m, t), centroid(m, t - 1));
     const auto& a = m.nodes[m.triangles[t][0]];
     const auto& b = m.nodes[m.triangles[t][1]];
     edge += std::hypot(a[0] - b[0], a[1] - b[1]);

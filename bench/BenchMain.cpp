@@ -1,0 +1,11 @@
+// The main of every benchmark: Tpetra (MPI, Kokkos) around Google Benchmark.
+#include <Tpetra_Core.hpp>
+#include <benchmark/benchmark.h>
+
+int main(int argc, char** argv) {
+  Tpetra::ScopeGuard scope(&argc, &argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -3,6 +3,7 @@ target_sources(fracas PRIVATE
   fracas/Parameters.cpp
   fracas/SceneNumbers.cpp
   fracas/StateRegistry.cpp
+  fracas/RecordSchedule.cpp
   fracas/Discretization.cpp
   fracas/Material.cpp
   fracas/EnergyLedger.cpp

@@ -5,6 +5,7 @@
 #include "faults/CausalityGuard.hpp"
 #include "fracas/Backend.hpp"
 #include "fracas/Errors.hpp"
+#include "fracas/RecordSchedule.hpp"
 #include "fracas/Version.hpp"
 #include "output/Checkpoint.hpp"
 #include "output/ResultsWriter.hpp"
@@ -177,7 +178,7 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
 
     const double dt = integrator.timeStep();
     const long total = scene.numSteps();
-    const long outputEvery = stepsPer(settings.output.interval, dt, total);
+    const RecordSchedule snapshots(settings.output.interval, dt, total);
     const long energyEvery = stepsPer(settings.output.energyInterval, dt, total);
     const long checkpointEvery = stepsPer(settings.checkpoint.interval, dt, 0);
     constexpr long finiteCheckEvery = 100, signalCheckEvery = 20;
@@ -187,6 +188,11 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     // Judged at least this often, whatever the energy rows' interval: a blow-up's peak may fall between rows.
     constexpr long balanceCheckEvery = 100;
 
+    if (options.restart) {
+      // The kept state of a record time inside the next step was lost with the interruption: it is this one.
+      if (snapshots.keepForNext(resumeStep, integrator.time())) writer.keepForBlend();
+      for (const auto& m : integrator.modules()) m->resumeOutput(integrator.currentState(), resumeStep);
+    }
     faults::CausalityGuard causality = causalityGuard(scene);
 
     installStopHandlers();  // the app installs them earlier; a host application may not have
@@ -198,8 +204,8 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
       integrator.step();
       const long s = integrator.stepCount();
       const bool last = s == total;
-      const bool snapshot = s % outputEvery == 0 || last;
-      if ((s % finiteCheckEvery == 0 || snapshot) && !integrator.allFinite()) {
+      const RecordSchedule::Due snapshot = snapshots.due(s, integrator.time(), last);
+      if ((s % finiteCheckEvery == 0 || snapshot.record) && !integrator.allFinite()) {
         std::ostringstream msg;
         msg << "the solution became non-finite at step " << s << " (t = " << integrator.time()
             << " s): the time step " << dt << " s is unstable (stable limit "
@@ -207,7 +213,8 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
         throw RunError(msg.str());
       }
       output.time([&] {
-        if (snapshot) writer.writeSnapshot(s, integrator.time());
+        if (snapshot.record) writer.writeSnapshot(s, snapshot.time, snapshot.weight);
+        if (snapshots.keepForNext(s, integrator.time())) writer.keepForBlend();
         for (const auto& m : integrator.modules()) m->writeOutput(integrator.currentState(), s, last);
       });
       causality.check(comm);

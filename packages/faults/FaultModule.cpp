@@ -11,16 +11,39 @@ void FaultModule::openOutput(const std::string& directory, long resumeAfterStep)
                                                 resumeAfterStep);
 }
 
-void FaultModule::writeOutput(const StepState& state, long step, bool last) {
+const RecordSchedule& FaultModule::schedule(double dt) {
   // Default interval: every 5 steps.
-  if (recordEvery_ == 0)
-    recordEvery_ = spec_.outputInterval > 0.0 ? std::max(1L, std::lround(spec_.outputInterval / state.dt)) : 5;
-  if (step % recordEvery_ != 0 && !last) return;
+  if (!schedule_) schedule_.emplace(spec_.outputInterval, dt, 5);
+  return *schedule_;
+}
+
+void FaultModule::writeOutput(const StepState& state, long step, bool last) {
+  const RecordSchedule& when = schedule(state.dt);
+  const RecordSchedule::Due due = when.due(step, state.time, last);
+  if (due.record) record(state, step, due);
+  if (when.keepForNext(step, state.time)) keep(state);
+}
+
+void FaultModule::resumeOutput(const StepState& state, long step) {
+  if (schedule(state.dt).keepForNext(step, state.time)) keep(state);
+}
+
+void FaultModule::keep(const StepState& state) {
+  std::vector<double> values, rupture;
+  rootRecord(state, values, rupture);
+  blend_.keep(std::move(values));
+}
+
+void FaultModule::record(const StepState& state, long step, const RecordSchedule::Due& due) {
   std::vector<double> values, rupture;
   rootRecord(state, values, rupture);
   ++recordsTaken_;
   if (mesh_->rank() != 0) return;
-  recorder_->append(step, state.time, values, rupture);
+  values = blend_.blend(std::move(values), due.weight);
+  // A point that ruptured after the record time had not yet ruptured at it.
+  for (double& t : rupture)
+    if (t > due.time) t = -1.0;
+  recorder_->append(step, due.time, values, rupture);
   latestRupture_ = std::move(rupture);
 }
 

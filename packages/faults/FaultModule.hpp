@@ -5,8 +5,10 @@
 #include "faults/FaultParameters.hpp"
 #include "faults/FaultRecorder.hpp"
 #include "fracas/Module.hpp"
+#include "fracas/RecordSchedule.hpp"
 
 #include <memory>
+#include <optional>
 
 namespace fracas::faults {
 
@@ -20,6 +22,7 @@ class FaultModule : public Module {
 
   void openOutput(const std::string& directory, long resumeAfterStep) override;
   void writeOutput(const StepState& state, long step, bool last) override;
+  void resumeOutput(const StepState& state, long step) override;
   std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
   SummaryNumbers summaryNumbers() const override { return {"faults", spec_.name, spec_.scales}; }
 
@@ -52,8 +55,14 @@ class FaultModule : public Module {
   const Discretization* mesh_ = nullptr;  // set by the method's setup
 
  private:
+  const RecordSchedule& schedule(double dt);
+  // The record of the state just reached, blended with the kept one when the record time lies before it.
+  void record(const StepState& state, long step, const RecordSchedule::Due& due);
+  void keep(const StepState& state);  // collective: the state before a record time, for its blend
+
   std::unique_ptr<FaultRecorder> recorder_;
-  long recordEvery_ = 0;
+  std::optional<RecordSchedule> schedule_;
+  SeriesBlend blend_;  // rank 0: the kept record's values
   std::vector<double> latestRupture_;
   long recordsTaken_ = 0;
 };

@@ -91,7 +91,7 @@ SnapshotRecord readRecord(const hdf5::Object& group, long index) {
 
 ResultsWriter::ResultsWriter(const Discretization& disc, const StateRegistry& registry, const std::string& workPath,
                              const std::vector<std::string>& fieldNames, long resumeAfterStep)
-    : disc_(disc), fields_(outputFields(registry, fieldNames)), workPath_(workPath) {
+    : disc_(disc), fields_(outputFields(registry, fieldNames)), workPath_(workPath), blends_(fields_.size()) {
   if (resumeAfterStep < 0) {
     runOnRoot(*disc.comm(), [&] { createFile(); });
   } else {
@@ -153,9 +153,13 @@ void ResultsWriter::resumeFile(long resumeAfterStep) {
   writeDescription();
 }
 
-void ResultsWriter::writeSnapshot(long step, double time) {
+void ResultsWriter::keepForBlend() {
+  for (size_t f = 0; f < fields_.size(); ++f) blends_[f].keep(gatherFieldToRoot(disc_, *fields_[f]));
+}
+
+void ResultsWriter::writeSnapshot(long step, double time, double weight) {
   std::vector<std::vector<double>> values;
-  for (const FieldEntry* field : fields_) values.push_back(gatherFieldToRoot(disc_, *field));
+  for (size_t f = 0; f < fields_.size(); ++f) values.push_back(blends_[f].blend(gatherFieldToRoot(disc_, *fields_[f]), weight));
 
   runOnRoot(*disc_.comm(), [&] {
     SnapshotRecord record{nextIndex_, step, time, {}};

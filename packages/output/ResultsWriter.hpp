@@ -3,6 +3,7 @@
 // describing them for ParaView, rewritten after every snapshot. Data are gathered to rank 0, which alone
 // touches the files; every public call is collective and all ranks throw together.
 #include "fracas/Discretization.hpp"
+#include "fracas/RecordSchedule.hpp"
 #include "fracas/StateRegistry.hpp"
 #include "output/SnapshotLayout.hpp"
 
@@ -20,8 +21,12 @@ class ResultsWriter {
   ResultsWriter(const Discretization& disc, const StateRegistry& registry, const std::string& workPath,
                 const std::vector<std::string>& fieldNames, long resumeAfterStep = -1);
 
-  // Appends /snapshots/NNNNNN with the current values of the fields, then rewrites fields.xmf.
-  void writeSnapshot(long step, double time);
+  // Appends /snapshots/NNNNNN with the current values of the fields, then rewrites fields.xmf. A snapshot at a
+  // time between two steps (see RecordSchedule) blends the kept values of the step before with the current ones:
+  // `weight` is the current values' share, `step` the step after the snapshot's time.
+  void writeSnapshot(long step, double time, double weight = 1.0);
+  // Keeps the current values for the next snapshot's blend.
+  void keepForBlend();
 
   std::string h5Path() const;
   std::string xdmfPath() const;
@@ -36,6 +41,7 @@ class ResultsWriter {
   std::vector<const FieldEntry*> fields_;
   std::string workPath_;
   long nextIndex_ = 0;
+  std::vector<SeriesBlend> blends_;  // per field, rank 0's gathered values
   std::vector<SnapshotRecord> snapshots_;  // rank 0 only
 };
 

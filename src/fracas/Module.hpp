@@ -97,6 +97,9 @@ class Module {
   // (the module keeps its own interval), closed at the end. Collective.
   virtual void openOutput(const std::string& directory, long resumeAfterStep) {}
   virtual void writeOutput(const StepState& state, long step, bool last) {}
+  // After a restart, the restored state of step `step` (already recorded before the interruption), for a series
+  // whose next record time falls inside the next step and so blends this state with the next (RecordSchedule).
+  virtual void resumeOutput(const StepState& state, long step) {}
 
   // What the module's arrays take on this rank, for --check.
   virtual MemoryUse memoryUse() const { return {}; }

@@ -2,3 +2,5 @@ fracas_add_test(NAME test_discretization SOURCES test_discretization.cpp ${PROJE
                 LABELS unit RANKS 1 2)
 fracas_add_test(NAME test_nucleation_weights SOURCES test_nucleation_weights.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
                 LABELS unit faults)
+fracas_add_test(NAME test_record_schedule SOURCES test_record_schedule.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+                LABELS unit output)

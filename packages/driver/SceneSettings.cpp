@@ -42,11 +42,13 @@ Teuchos::ParameterList outputValidParameters() {
   params::addString(valid, "Directory", "",
                     "Where results go (relative to the working directory); empty means results/<Name>. A run replaces "
                     "an existing directory there only if Fracas wrote it (it holds the .fracas-result stamp).");
-  params::addDouble(valid, "Interval", 0.0, "s", "Simulated time between snapshots; 0 writes the first and last only.",
+  params::addDouble(valid, "Interval", 0.0, "s", "Simulated time between snapshots, written at multiples of it (blended linearly from the two steps around a time "
+                    "between steps); 0 writes the first and last only.",
                     0.0);
   params::addDouble(valid, "Energy interval", 0.0, "s",
                     "Simulated time between rows of energy.csv; 0 means End time / 200.", 0.0);
-  params::addString(valid, "Fields", "displacement, velocity, stress", "Comma-separated fields in the snapshots.");
+  params::addString(valid, "Fields", "displacement, velocity, stress", "Comma-separated fields in the snapshots: displacement, velocity, acceleration (nodes), stress (elements), and "
+                    "with a damage zone damage (per element, the mean over its sides of the interfaces' D).");
   return valid;
 }
 

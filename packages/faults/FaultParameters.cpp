@@ -20,7 +20,8 @@ Teuchos::ParameterList faultValidParameters() {
   params::addDouble(valid, "Dynamic friction", 0.2, "-", "Residual friction coefficient f_d (below f_s).", 0.0);
   params::addDouble(valid, "Dc", 0.45, "m", "Slip-weakening distance D_c (> 0).", 0.0);
   params::addDouble(valid, "Output interval", 0.0, "s",
-                    "Simulated time between records of the fault time series; 0: the scene's output interval.", 0.0);
+                    "Simulated time between records of the fault time series, written at multiples of it (blended "
+                    "linearly from the two steps around a time between steps); 0: every 5 steps.", 0.0);
   params::addDouble(valid, "Rupture threshold", 1e-3, "m/s", "Slip rate that marks the rupture time.", 0.0);
   params::addDouble(valid, "Penalty factor", 1000.0, "-",
                     "Method penalty only: normal penalty p^c = factor E (Young's modulus), stiffness p^c / h per "

@@ -16,6 +16,12 @@ std::string DamageZoneModule::name() const {
   return "damage zone (" + std::to_string(interfaces_.numGlobal()) + " cohesive interfaces)";
 }
 
+void DamageZoneModule::setup(const SetupContext& context) {
+  interfaces_.setup(context);
+  context.registry.add({"damage", Location::Element, {"value"}, "1", true, false,
+                        [this](std::vector<double>& values) { values = interfaces_.ownedElementDamage(); }, nullptr});
+}
+
 std::string DamageZoneModule::springBoundReason() const {
   std::ostringstream why;
   why << "damage zone interfaces (p^c + p^f up to " << interfaces_.largestStiffness() / 1e9 << " GPa over h >= "

@@ -16,7 +16,7 @@ class DamageZoneModule : public Module {
                    std::vector<std::pair<std::string, std::string>> derived);
   std::string name() const override;
 
-  void setup(const SetupContext& context) override { interfaces_.setup(context); }
+  void setup(const SetupContext& context) override;
   void addForces(const StepState& state, NodalView force) override { interfaces_.addForces(state, force); }
   void addSpringStiffness(Kokkos::View<double*, MemSpace> rowSum) const override {
     interfaces_.addSpringStiffness(rowSum);

@@ -412,6 +412,21 @@ std::vector<double> InterfaceSet::rootTraceValues() const {
   return rootPerInterface(4, perLocal);
 }
 
+std::vector<double> InterfaceSet::ownedElementDamage() const {
+  // On rank 0, over the interfaces in global order: each element sums its sides in the same order on any rank count.
+  const auto traces = rootTraceValues();
+  std::vector<double> root;
+  if (mesh_->rank() == 0) {
+    root.assign(mesh_->numGlobalElements(), 0.0);
+    for (size_t g = 0; g < inputs_.size(); ++g) {
+      const double share = traces[4 * g + 2] / 3.0;
+      root[inputs_[g].edge.elementA] += share;
+      root[inputs_[g].edge.elementB] += share;
+    }
+  }
+  return mesh_->scatterFromRoot(Location::Element, 1, root);
+}
+
 void InterfaceSet::registerState(StateRegistry& registry) {
   // One element field: for each side j of element A, the end fields of both ends and the interface fields.
   static const char* endNames[kNumEndFields] = {

@@ -103,6 +103,9 @@ class InterfaceSet {
   std::vector<double> rootEndDiagnostics() const;
   // Per interface 4 values: weakening time, break time (-1 before), mean D of the ends, D^T (D-weighted).
   std::vector<double> rootTraceValues() const;
+  // Collective. Per owned element (ownedElements() order): the mean over its three sides of the damage D of the
+  // interface on that side (the mean of its two ends), a side without an interface counting as intact.
+  std::vector<double> ownedElementDamage() const;
   // Per interface 2 values: the cohesion dissipated so far, tensile and shear, both ends [J/m].
   std::vector<double> rootCohesionDissipation() const;
 

@@ -46,7 +46,7 @@ ExplicitIntegrator::ExplicitIntegrator(const Discretization& mesh, std::vector<s
 
   registry.add(nodalField("displacement", "m", true, *u_));
   registry.add(nodalField("velocity", "m/s", true, *v_));
-  registry.add(nodalField("acceleration", "m/s^2", false, *a_));
+  registry.add(nodalField("acceleration", "m/s^2", true, *a_));
   registry.add({"time", Location::Global, {"value"}, "s", false, true,
                 [this](std::vector<double>& v) { v = {time_}; },
                 [this](const std::vector<double>& v) { time_ = v.at(0); }});

@@ -35,9 +35,13 @@ add_library(fracas SHARED)
 add_library(Fracas::fracas ALIAS fracas)
 set_target_properties(fracas PROPERTIES EXPORT_NAME fracas VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR})
+# Every header is included as "fracas/...": src/ holds fracas/ (the core), the package tree fracas/<pkg> (links to
+# packages/<pkg>) and generated/ fracas/Version.hpp.
+include(FracasIncludeTree)
+fracas_package_include_tree("${PROJECT_BINARY_DIR}/package-include" "${PROJECT_SOURCE_DIR}")
 target_include_directories(fracas PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/packages>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/package-include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fracas>)
 target_link_libraries(fracas PUBLIC Fracas::TrilinosDeps MPI::MPI_CXX

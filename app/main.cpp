@@ -1,13 +1,13 @@
 // fracas: runs a scene. Exit codes: 0 success, 1 usage, 2 bad input (nothing written), 3 the run failed
 // (earlier results untouched, the failed run kept as <output>.failed), 130 interrupted (checkpoint written).
-#include "driver/BuiltinModules.hpp"
-#include "driver/ParameterDocs.hpp"
-#include "driver/RunLoop.hpp"
-#include "driver/Scene.hpp"
-#include "driver/StopRequest.hpp"
+#include "fracas/driver/BuiltinModules.hpp"
+#include "fracas/driver/ParameterDocs.hpp"
+#include "fracas/driver/RunLoop.hpp"
+#include "fracas/driver/Scene.hpp"
+#include "fracas/driver/StopRequest.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Version.hpp"
-#include "output/Hdf5Status.hpp"
+#include "fracas/output/Hdf5Status.hpp"
 
 #include <Tpetra_Core.hpp>
 #include <mpi.h>

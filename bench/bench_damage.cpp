@@ -4,9 +4,9 @@
 // nothing touches (NoZoneWithContactSearch against NoZone: the four sides; BandZoneWithBrokenInterfaceSearch
 // against BandZone: the zone's interfaces, none of which breaks). Items are element + interface updates per step.
 // Rerun: build/bench/bench_damage [--benchmark_filter=...]; quote ratios between rows of one run.
-#include "driver/BuiltinModules.hpp"
-#include "driver/Scene.hpp"
-#include "interfaces/DamageZoneModule.hpp"
+#include "fracas/driver/BuiltinModules.hpp"
+#include "fracas/driver/Scene.hpp"
+#include "fracas/interfaces/DamageZoneModule.hpp"
 
 #include <Tpetra_Core.hpp>
 #include <benchmark/benchmark.h>

@@ -1,10 +1,10 @@
 // Throughput of the elastic core: the element-force kernel alone (with its deterministic gather) and a whole
 // explicit step (kernel, gather, ghost import, integrator update, boundary modules). Items are element updates.
 // Rerun: build/bench/bench_elastic [--benchmark_filter=...]; ratios between rows of one run are what to quote.
-#include "driver/BuiltinModules.hpp"
-#include "driver/Scene.hpp"
-#include "elasticity/ElasticityModule.hpp"
-#include "mesh/MeshBuilder.hpp"
+#include "fracas/driver/BuiltinModules.hpp"
+#include "fracas/driver/Scene.hpp"
+#include "fracas/elasticity/ElasticityModule.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
 
 #include <Tpetra_Core.hpp>
 #include <Tpetra_MultiVector.hpp>

@@ -8,10 +8,10 @@
 //                    damage zone), Serial backend.
 // Items are element + interface updates per second (bytes for the triad).
 // Rerun: build/bench/bench_yardstick [--benchmark_filter=...]; quote ratios between rows of one run.
-#include "driver/BuiltinModules.hpp"
-#include "driver/Scene.hpp"
-#include "faults/InterfaceFault.hpp"
-#include "interfaces/DamageZoneModule.hpp"
+#include "fracas/driver/BuiltinModules.hpp"
+#include "fracas/driver/Scene.hpp"
+#include "fracas/faults/InterfaceFault.hpp"
+#include "fracas/interfaces/DamageZoneModule.hpp"
 
 #include <Tpetra_Core.hpp>
 #include <benchmark/benchmark.h>

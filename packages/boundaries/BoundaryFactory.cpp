@@ -1,7 +1,7 @@
-#include "boundaries/BoundaryFactory.hpp"
+#include "fracas/boundaries/BoundaryFactory.hpp"
 
-#include "boundaries/BoundaryGeometry.hpp"
-#include "boundaries/BoundaryModules.hpp"
+#include "fracas/boundaries/BoundaryGeometry.hpp"
+#include "fracas/boundaries/BoundaryModules.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"
 

@@ -1,4 +1,4 @@
-#include "boundaries/BoundaryGeometry.hpp"
+#include "fracas/boundaries/BoundaryGeometry.hpp"
 
 #include "fracas/Errors.hpp"
 

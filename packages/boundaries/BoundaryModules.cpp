@@ -1,4 +1,4 @@
-#include "boundaries/BoundaryModules.hpp"
+#include "fracas/boundaries/BoundaryModules.hpp"
 
 #include "fracas/ViewHelpers.hpp"
 

@@ -1,10 +1,10 @@
-#include "contact/ContactFactory.hpp"
+#include "fracas/contact/ContactFactory.hpp"
 
-#include "contact/ContactModule.hpp"
+#include "fracas/contact/ContactModule.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"
-#include "faults/InterfaceFault.hpp"
-#include "interfaces/DamageZoneModule.hpp"
+#include "fracas/faults/InterfaceFault.hpp"
+#include "fracas/interfaces/DamageZoneModule.hpp"
 
 #include <sstream>
 

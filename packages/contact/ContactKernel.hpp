@@ -4,7 +4,7 @@
 // elastic friction spring of the same stiffness capped by f (-sigma_n) (CohesiveLaw's frictionTraction, slip
 // weakening from f_s to f_d over D_c), acting on the slave and, opposite, on a and b by their linear weights.
 // A slave is in at most one pair, so each pair writes only its own slave's state: no races, no atomics.
-#include "interfaces/CohesiveLaw.hpp"
+#include "fracas/interfaces/CohesiveLaw.hpp"
 
 #include <Kokkos_Core.hpp>
 

@@ -1,9 +1,9 @@
-#include "contact/ContactModule.hpp"
+#include "fracas/contact/ContactModule.hpp"
 
-#include "contact/TriangleSearch.hpp"
+#include "fracas/contact/TriangleSearch.hpp"
 #include "fracas/Collectives.hpp"
 #include "fracas/EnergyLedger.hpp"
-#include "interfaces/InterfaceSet.hpp"
+#include "fracas/interfaces/InterfaceSet.hpp"
 
 #include <algorithm>
 #include <sstream>

@@ -11,8 +11,8 @@
 // owned nodes in pair order. Bitwise the same at any rank count; the cost grows with the active surface only.
 // The app adds this module only for a Scene->Contact sublist: scenes whose pieces stay next to their interface
 // partners (every planar and slightly bent rupture scene) pay nothing for a search.
-#include "contact/ContactKernel.hpp"
-#include "contact/ContactSurfaces.hpp"
+#include "fracas/contact/ContactKernel.hpp"
+#include "fracas/contact/ContactSurfaces.hpp"
 #include "fracas/Module.hpp"
 
 #include <array>

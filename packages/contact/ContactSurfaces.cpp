@@ -1,4 +1,4 @@
-#include "contact/ContactSurfaces.hpp"
+#include "fracas/contact/ContactSurfaces.hpp"
 
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "contact/TriangleSearch.hpp"
+#include "fracas/contact/TriangleSearch.hpp"
 
 #include <algorithm>
 #include <cmath>

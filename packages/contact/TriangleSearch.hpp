@@ -5,7 +5,7 @@
 // meets the triangle's active face it is closest to; inside several, the one it penetrates least (ties: the
 // lowest triangle). Excluded: the node's own triangles, triangles of its own boundary surface, and triangles
 // with a corner at the node's twin while the two are within the twin radius (their fixed pair acts).
-#include "contact/ContactSurfaces.hpp"
+#include "fracas/contact/ContactSurfaces.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "driver/BuiltinModules.hpp"
+#include "fracas/driver/BuiltinModules.hpp"
 
-#include "boundaries/BoundaryFactory.hpp"
-#include "contact/ContactFactory.hpp"
-#include "elasticity/ElasticityFactory.hpp"
-#include "faults/FaultFactory.hpp"
-#include "interfaces/DamageZoneFactory.hpp"
+#include "fracas/boundaries/BoundaryFactory.hpp"
+#include "fracas/contact/ContactFactory.hpp"
+#include "fracas/elasticity/ElasticityFactory.hpp"
+#include "fracas/faults/FaultFactory.hpp"
+#include "fracas/interfaces/DamageZoneFactory.hpp"
 
 namespace fracas::driver {
 

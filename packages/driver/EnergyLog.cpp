@@ -1,4 +1,4 @@
-#include "driver/EnergyLog.hpp"
+#include "fracas/driver/EnergyLog.hpp"
 
 #include <algorithm>
 #include <cmath>

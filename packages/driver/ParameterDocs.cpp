@@ -1,9 +1,9 @@
-#include "driver/ParameterDocs.hpp"
+#include "fracas/driver/ParameterDocs.hpp"
 
-#include "driver/SceneSettings.hpp"
+#include "fracas/driver/SceneSettings.hpp"
 #include "fracas/Material.hpp"
 #include "fracas/Parameters.hpp"
-#include "mesh/MeshBuilder.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
 
 namespace fracas::driver {
 

@@ -1,14 +1,14 @@
-#include "driver/RunLoop.hpp"
+#include "fracas/driver/RunLoop.hpp"
 
-#include "driver/EnergyLog.hpp"
-#include "driver/StopRequest.hpp"
-#include "faults/CausalityGuard.hpp"
+#include "fracas/driver/EnergyLog.hpp"
+#include "fracas/driver/StopRequest.hpp"
+#include "fracas/faults/CausalityGuard.hpp"
 #include "fracas/Backend.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Version.hpp"
-#include "output/Checkpoint.hpp"
-#include "output/ResultsWriter.hpp"
-#include "output/RunDirectory.hpp"
+#include "fracas/output/Checkpoint.hpp"
+#include "fracas/output/ResultsWriter.hpp"
+#include "fracas/output/RunDirectory.hpp"
 
 #include <chrono>
 #include <cmath>

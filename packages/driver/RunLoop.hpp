@@ -1,7 +1,7 @@
 #pragma once
 // The explicit loop around a built scene: output, energy log, checkpoints, progress, NaN checks, signals, and
 // the run directory's commit (success), fail (blow-up) or hold (interrupted, for --restart).
-#include "driver/Scene.hpp"
+#include "fracas/driver/Scene.hpp"
 
 namespace fracas::driver {
 

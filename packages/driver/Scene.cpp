@@ -1,15 +1,15 @@
-#include "driver/Scene.hpp"
+#include "fracas/driver/Scene.hpp"
 
 #include "fracas/Backend.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"
-#include "mesh/MeshBroadcast.hpp"
-#include "mesh/MeshBuilder.hpp"
-#include "mesh/MeshOrder.hpp"
-#include "mesh/Partition.hpp"
-#include "output/Checksum.hpp"
-#include "output/RunDirectory.hpp"
-#include "output/RunOnRoot.hpp"
+#include "fracas/mesh/MeshBroadcast.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
+#include "fracas/mesh/MeshOrder.hpp"
+#include "fracas/mesh/Partition.hpp"
+#include "fracas/output/Checksum.hpp"
+#include "fracas/output/RunDirectory.hpp"
+#include "fracas/output/RunOnRoot.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 

@@ -1,12 +1,12 @@
 #pragma once
 // A scene read from XML and built: validated parameters, mesh, partition, modules, integrator and time step.
 // Building writes nothing, so a refused scene leaves earlier results untouched.
-#include "driver/SceneSettings.hpp"
+#include "fracas/driver/SceneSettings.hpp"
 #include "fracas/Discretization.hpp"
 #include "fracas/ExplicitIntegrator.hpp"
 #include "fracas/ModuleRegistry.hpp"
 #include "fracas/StateRegistry.hpp"
-#include "mesh/MeshQuality.hpp"
+#include "fracas/mesh/MeshQuality.hpp"
 
 #include <iosfwd>
 #include <memory>

@@ -1,4 +1,4 @@
-#include "driver/SceneSettings.hpp"
+#include "fracas/driver/SceneSettings.hpp"
 
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"

@@ -1,4 +1,4 @@
-#include "driver/StopRequest.hpp"
+#include "fracas/driver/StopRequest.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 

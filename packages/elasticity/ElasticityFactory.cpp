@@ -1,11 +1,11 @@
-#include "elasticity/ElasticityFactory.hpp"
+#include "fracas/elasticity/ElasticityFactory.hpp"
 
-#include "elasticity/ElasticityModule.hpp"
-#include "elasticity/GaussianPulse.hpp"
+#include "fracas/elasticity/ElasticityModule.hpp"
+#include "fracas/elasticity/GaussianPulse.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/MeshData.hpp"
 #include "fracas/Parameters.hpp"
-#include "mesh/DamageZoneSplit.hpp"
+#include "fracas/mesh/DamageZoneSplit.hpp"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "elasticity/ElasticityModule.hpp"
+#include "fracas/elasticity/ElasticityModule.hpp"
 
-#include "elasticity/ElementFrequency.hpp"
+#include "fracas/elasticity/ElementFrequency.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Gather.hpp"
 #include "fracas/Parameters.hpp"

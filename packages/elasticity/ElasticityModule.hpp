@@ -8,7 +8,7 @@
 //                           shortens the stable step to 2/w (sqrt(1 + xi^2) - xi), xi = beta w / 2; with
 //                           "Stiffness damping half width" > 0 it acts only in the elements whose centroid lies
 //                           within that distance of the mesh lines (the faults), and only they shorten the step.
-#include "elasticity/CstKernel.hpp"
+#include "fracas/elasticity/CstKernel.hpp"
 #include "fracas/Module.hpp"
 
 #include <Teuchos_ParameterList.hpp>

@@ -1,4 +1,4 @@
-#include "elasticity/ElementFrequency.hpp"
+#include "fracas/elasticity/ElementFrequency.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "elasticity/GaussianPulse.hpp"
+#include "fracas/elasticity/GaussianPulse.hpp"
 
 #include "fracas/Parameters.hpp"
 

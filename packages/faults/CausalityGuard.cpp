@@ -1,4 +1,4 @@
-#include "faults/CausalityGuard.hpp"
+#include "fracas/faults/CausalityGuard.hpp"
 
 #include "fracas/Errors.hpp"
 

@@ -4,7 +4,7 @@
 // holds no pulse the P waves that leave the patches at t = 0 are the first news any point gets. A front that
 // beats them is a numerical artefact (measured: a slip-weakening distance far below what the mesh resolves, on
 // the small steps of a damage zone, runs at 1.1 c_p), and the run that carries it is wrong: the guard stops it.
-#include "faults/FaultModule.hpp"
+#include "fracas/faults/FaultModule.hpp"
 
 #include <array>
 #include <vector>

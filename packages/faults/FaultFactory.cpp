@@ -1,14 +1,14 @@
-#include "faults/FaultFactory.hpp"
+#include "fracas/faults/FaultFactory.hpp"
 
-#include "faults/FaultNodes.hpp"
-#include "faults/NucleationWeights.hpp"
-#include "faults/FaultParameters.hpp"
-#include "faults/InterfaceFault.hpp"
-#include "faults/PenaltyFault.hpp"
-#include "faults/RuptureScales.hpp"
-#include "faults/SplitNodeFault.hpp"
+#include "fracas/faults/FaultNodes.hpp"
+#include "fracas/faults/NucleationWeights.hpp"
+#include "fracas/faults/FaultParameters.hpp"
+#include "fracas/faults/InterfaceFault.hpp"
+#include "fracas/faults/PenaltyFault.hpp"
+#include "fracas/faults/RuptureScales.hpp"
+#include "fracas/faults/SplitNodeFault.hpp"
 #include "fracas/Errors.hpp"
-#include "mesh/FaultSplit.hpp"
+#include "fracas/mesh/FaultSplit.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "faults/FaultModule.hpp"
+#include "fracas/faults/FaultModule.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
 #pragma once
 // What every fault method shares: its parameters and nodes, the --check lines, and the fault time series
 // (faults.h5, see FaultRecorder) written from each method's diagnostics at the fault's own interval.
-#include "faults/FaultNodes.hpp"
-#include "faults/FaultParameters.hpp"
-#include "faults/FaultRecorder.hpp"
+#include "fracas/faults/FaultNodes.hpp"
+#include "fracas/faults/FaultParameters.hpp"
+#include "fracas/faults/FaultRecorder.hpp"
 #include "fracas/Module.hpp"
 
 #include <memory>

@@ -1,4 +1,4 @@
-#include "faults/FaultNodes.hpp"
+#include "fracas/faults/FaultNodes.hpp"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The split node pairs of one fault, in order along it, with the geometry the traction law needs.
 #include "fracas/MeshData.hpp"
-#include "mesh/FaultSplit.hpp"
+#include "fracas/mesh/FaultSplit.hpp"
 
 #include <array>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "faults/FaultParameters.hpp"
+#include "fracas/faults/FaultParameters.hpp"
 
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"

@@ -1,4 +1,4 @@
-#include "faults/FaultRecorder.hpp"
+#include "fracas/faults/FaultRecorder.hpp"
 
 #include "fracas/Errors.hpp"
 

@@ -5,7 +5,7 @@
 //   slip, slip_rate, shear_traction, normal_traction   T x N  (m, m/s, Pa, Pa; normal traction tension positive)
 //   rupture_time    N: first time the slip rate exceeded the threshold [s], -1 where it has not
 // Datasets grow by one row per record; a resumed run drops the rows after its restart step.
-#include "faults/FaultNodes.hpp"
+#include "fracas/faults/FaultNodes.hpp"
 
 #include <string>
 #include <vector>

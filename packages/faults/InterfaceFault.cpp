@@ -1,4 +1,4 @@
-#include "faults/InterfaceFault.hpp"
+#include "fracas/faults/InterfaceFault.hpp"
 
 #include <sstream>
 

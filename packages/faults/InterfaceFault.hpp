@@ -5,8 +5,8 @@
 // valid while the slip is small against the element size; large sliding is the contact search's job).
 // Its time series are the same as the other methods': per point of the fault line, the average over the
 // interface ends that meet there (slip of the plus side relative to the minus side, as SplitNodeFault).
-#include "faults/FaultModule.hpp"
-#include "interfaces/InterfaceSet.hpp"
+#include "fracas/faults/FaultModule.hpp"
+#include "fracas/interfaces/InterfaceSet.hpp"
 
 namespace fracas::faults {
 

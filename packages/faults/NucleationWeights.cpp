@@ -1,4 +1,4 @@
-#include "faults/NucleationWeights.hpp"
+#include "fracas/faults/NucleationWeights.hpp"
 
 #include <algorithm>
 #include <cmath>

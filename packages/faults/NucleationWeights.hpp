@@ -3,8 +3,8 @@
 // tributary stretch of fault (half-way to each neighbour); its weakening weight is the share of that stretch
 // inside the patch (abrupt) or the taper averaged over it (tapered). The weighted lengths then add up to the
 // patch length on any mesh, whether or not nodes fall on the patch centre or edges.
-#include "faults/FaultNodes.hpp"
-#include "faults/FaultParameters.hpp"
+#include "fracas/faults/FaultNodes.hpp"
+#include "fracas/faults/FaultParameters.hpp"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "faults/PenaltyFault.hpp"
+#include "fracas/faults/PenaltyFault.hpp"
 
 #include "fracas/Errors.hpp"
 #include "fracas/ViewHelpers.hpp"

@@ -25,8 +25,8 @@
 // Caveat: in long sliding of an undamped finite body, friction on a stiff penalty (p^c >~ 100 E) pumps its
 // vibrations into rattling on the fault more readily than split nodes do; light stiffness damping keeps it down
 // (tests/physics/test_penalty_fault.cpp). The rupture scenes (absorbing sides, metres of slip) do not show it.
-#include "faults/FaultModule.hpp"
-#include "mesh/FaultSplit.hpp"
+#include "fracas/faults/FaultModule.hpp"
+#include "fracas/mesh/FaultSplit.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 

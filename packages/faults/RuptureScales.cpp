@@ -1,4 +1,4 @@
-#include "faults/RuptureScales.hpp"
+#include "fracas/faults/RuptureScales.hpp"
 
 #include <cmath>
 

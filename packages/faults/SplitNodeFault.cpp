@@ -1,4 +1,4 @@
-#include "faults/SplitNodeFault.hpp"
+#include "fracas/faults/SplitNodeFault.hpp"
 
 #include "fracas/Errors.hpp"
 #include "fracas/ViewHelpers.hpp"

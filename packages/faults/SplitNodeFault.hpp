@@ -5,7 +5,7 @@
 // masses; the normal part is kept when compressive (contact) and dropped in tension (opening); the tangential
 // part is capped by linear slip-weakening friction mu(D) = f_s - (f_s - f_d) min(D, D_c) / D_c times the normal
 // traction, D being the accumulated slip path. No penalty: the elastic time step stays the limit.
-#include "faults/FaultModule.hpp"
+#include "fracas/faults/FaultModule.hpp"
 
 namespace fracas::faults {
 

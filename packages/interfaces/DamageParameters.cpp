@@ -1,4 +1,4 @@
-#include "interfaces/DamageParameters.hpp"
+#include "fracas/interfaces/DamageParameters.hpp"
 
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"

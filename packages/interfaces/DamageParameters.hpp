@@ -6,7 +6,7 @@
 // from the paper's softening lengths, G_iC = C_i^p w_i / 2 (the law sets its softening per h from G_iC,
 // CohesiveLaw.hpp); the penalty p^c = factor x E; off-fault friction f_s, f_d, D_c.
 #include "fracas/Material.hpp"
-#include "interfaces/CohesiveLaw.hpp"
+#include "fracas/interfaces/CohesiveLaw.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 

@@ -1,10 +1,10 @@
-#include "interfaces/DamageZoneFactory.hpp"
+#include "fracas/interfaces/DamageZoneFactory.hpp"
 
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"
-#include "interfaces/DamageParameters.hpp"
-#include "interfaces/DamageZoneModule.hpp"
-#include "mesh/DamageZoneSplit.hpp"
+#include "fracas/interfaces/DamageParameters.hpp"
+#include "fracas/interfaces/DamageZoneModule.hpp"
+#include "fracas/mesh/DamageZoneSplit.hpp"
 
 #include <algorithm>
 #include <cmath>

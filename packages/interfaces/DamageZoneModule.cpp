@@ -1,6 +1,6 @@
-#include "interfaces/DamageZoneModule.hpp"
+#include "fracas/interfaces/DamageZoneModule.hpp"
 
-#include "interfaces/TraceWriter.hpp"
+#include "fracas/interfaces/TraceWriter.hpp"
 
 #include <cmath>
 #include <sstream>

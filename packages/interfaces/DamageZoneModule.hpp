@@ -2,8 +2,8 @@
 // The damage zone's cohesive joints as a physics module: forces through an InterfaceSet, the off-fault energy
 // entries (tensile and shear cohesion, friction, the work's quadrature residual, stored springs), and the
 // fracture traces (TraceWriter).
-#include "interfaces/DamageParameters.hpp"
-#include "interfaces/InterfaceSet.hpp"
+#include "fracas/interfaces/DamageParameters.hpp"
+#include "fracas/interfaces/InterfaceSet.hpp"
 
 #include <memory>
 

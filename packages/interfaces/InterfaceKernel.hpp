@@ -2,7 +2,7 @@
 // The interface forces of InterfaceSet (CohesiveLaw.hpp at both ends of every edge), written once for every Kokkos
 // execution space and needing nothing but Kokkos, so the portability tests build it against any Kokkos. Each
 // interface writes only its own slots (4 i + 2 k + side) and its own state rows: no races, no atomics.
-#include "interfaces/CohesiveLaw.hpp"
+#include "fracas/interfaces/CohesiveLaw.hpp"
 
 #include <Kokkos_Core.hpp>
 

@@ -1,4 +1,4 @@
-#include "interfaces/InterfaceSet.hpp"
+#include "fracas/interfaces/InterfaceSet.hpp"
 
 #include "fracas/Errors.hpp"
 #include "fracas/ViewHelpers.hpp"

@@ -27,7 +27,7 @@
 #include "fracas/Gather.hpp"
 #include "fracas/MeshData.hpp"
 #include "fracas/Module.hpp"
-#include "interfaces/InterfaceKernel.hpp"
+#include "fracas/interfaces/InterfaceKernel.hpp"
 
 #include <array>
 #include <cmath>

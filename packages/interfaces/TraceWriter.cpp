@@ -1,7 +1,7 @@
-#include "interfaces/TraceWriter.hpp"
+#include "fracas/interfaces/TraceWriter.hpp"
 
-#include "output/AtomicFile.hpp"
-#include "output/Hdf5Io.hpp"
+#include "fracas/output/AtomicFile.hpp"
+#include "fracas/output/Hdf5Io.hpp"
 
 #include <filesystem>
 #include <sstream>

@@ -1,7 +1,7 @@
-#include "mesh/DamageZoneSplit.hpp"
+#include "fracas/mesh/DamageZoneSplit.hpp"
 
 #include "fracas/Errors.hpp"
-#include "mesh/MeshTopology.hpp"
+#include "fracas/mesh/MeshTopology.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "mesh/EdgePaths.hpp"
+#include "fracas/mesh/EdgePaths.hpp"
 
 #include <algorithm>
 #include <map>

@@ -1,7 +1,7 @@
-#include "mesh/FaultSplit.hpp"
+#include "fracas/mesh/FaultSplit.hpp"
 
 #include "fracas/Errors.hpp"
-#include "mesh/MeshTopology.hpp"
+#include "fracas/mesh/MeshTopology.hpp"
 
 #include <algorithm>
 #include <numeric>

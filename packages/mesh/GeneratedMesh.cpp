@@ -1,10 +1,10 @@
-#include "mesh/GeneratedMesh.hpp"
+#include "fracas/mesh/GeneratedMesh.hpp"
 
 #include "fracas/Errors.hpp"
-#include "mesh/EdgePaths.hpp"
-#include "mesh/GmshMesh.hpp"
-#include "mesh/GmshSession.hpp"
-#include "mesh/LineArrangement.hpp"
+#include "fracas/mesh/EdgePaths.hpp"
+#include "fracas/mesh/GmshMesh.hpp"
+#include "fracas/mesh/GmshSession.hpp"
+#include "fracas/mesh/LineArrangement.hpp"
 
 #include <gmsh.h>
 

@@ -3,7 +3,7 @@
 // input gives the same mesh), the embedded lines as mesh edges, the size growing linearly from the fine size
 // on the lines to the element size at the growth distance.
 #include "fracas/MeshData.hpp"
-#include "mesh/MeshSettings.hpp"
+#include "fracas/mesh/MeshSettings.hpp"
 
 namespace fracas::mesh {
 

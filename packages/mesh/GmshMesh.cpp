@@ -1,4 +1,4 @@
-#include "mesh/GmshMesh.hpp"
+#include "fracas/mesh/GmshMesh.hpp"
 
 #include "fracas/Errors.hpp"
 

@@ -1,4 +1,4 @@
-#include "mesh/GmshSession.hpp"
+#include "fracas/mesh/GmshSession.hpp"
 
 #include "fracas/Errors.hpp"
 

@@ -1,7 +1,7 @@
-#include "mesh/LineArrangement.hpp"
+#include "fracas/mesh/LineArrangement.hpp"
 
 #include "fracas/Errors.hpp"
-#include "mesh/PointText.hpp"
+#include "fracas/mesh/PointText.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // The plane geometry behind a generated mesh: the rectangle's sides and the embedded polylines cut into
 // pieces wherever they touch (a line ending on a side, two lines crossing or meeting), so that gmsh gets
 // curves that meet only at shared points. Overlapping lines are rejected: an edge cannot belong to two faults.
-#include "mesh/MeshSettings.hpp"
+#include "fracas/mesh/MeshSettings.hpp"
 
 #include <array>
 #include <vector>

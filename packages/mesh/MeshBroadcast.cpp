@@ -1,9 +1,9 @@
-#include "mesh/MeshBroadcast.hpp"
+#include "fracas/mesh/MeshBroadcast.hpp"
 
 #include "fracas/Errors.hpp"
-#include "mesh/MeshBuilder.hpp"
-#include "mesh/MeshSerialization.hpp"
-#include "mesh/MeshSettings.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
+#include "fracas/mesh/MeshSerialization.hpp"
+#include "fracas/mesh/MeshSettings.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 

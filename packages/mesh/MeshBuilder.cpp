@@ -1,13 +1,13 @@
-#include "mesh/MeshBuilder.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
 
 #include "fracas/Parameters.hpp"
-#include "mesh/GeneratedMesh.hpp"
-#include "mesh/MeshFileReader.hpp"
-#include "mesh/MeshOrder.hpp"
-#include "mesh/MeshRealization.hpp"
-#include "mesh/MeshQuality.hpp"
-#include "mesh/MeshSettings.hpp"
-#include "mesh/StructuredMesh.hpp"
+#include "fracas/mesh/GeneratedMesh.hpp"
+#include "fracas/mesh/MeshFileReader.hpp"
+#include "fracas/mesh/MeshOrder.hpp"
+#include "fracas/mesh/MeshRealization.hpp"
+#include "fracas/mesh/MeshQuality.hpp"
+#include "fracas/mesh/MeshSettings.hpp"
+#include "fracas/mesh/StructuredMesh.hpp"
 
 namespace fracas {
 

@@ -1,10 +1,10 @@
-#include "mesh/MeshFileReader.hpp"
+#include "fracas/mesh/MeshFileReader.hpp"
 
 #include "fracas/Errors.hpp"
-#include "mesh/EdgePaths.hpp"
-#include "mesh/GmshMesh.hpp"
-#include "mesh/GmshSession.hpp"
-#include "mesh/PointText.hpp"
+#include "fracas/mesh/EdgePaths.hpp"
+#include "fracas/mesh/GmshMesh.hpp"
+#include "fracas/mesh/GmshSession.hpp"
+#include "fracas/mesh/PointText.hpp"
 
 #include <gmsh.h>
 

@@ -1,4 +1,4 @@
-#include "mesh/MeshOrder.hpp"
+#include "fracas/mesh/MeshOrder.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "mesh/MeshRealization.hpp"
+#include "fracas/mesh/MeshRealization.hpp"
 
 #include <algorithm>
 #include <cmath>

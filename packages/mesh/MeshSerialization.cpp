@@ -1,4 +1,4 @@
-#include "mesh/MeshSerialization.hpp"
+#include "fracas/mesh/MeshSerialization.hpp"
 
 #include "fracas/Errors.hpp"
 

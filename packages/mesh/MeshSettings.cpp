@@ -1,9 +1,9 @@
-#include "mesh/MeshSettings.hpp"
+#include "fracas/mesh/MeshSettings.hpp"
 
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"
-#include "mesh/MeshBuilder.hpp"
-#include "mesh/PointText.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
+#include "fracas/mesh/PointText.hpp"
 
 #include <cmath>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "mesh/Partition.hpp"
+#include "fracas/mesh/Partition.hpp"
 
 #include "fracas/Errors.hpp"
 

@@ -1,4 +1,4 @@
-#include "mesh/StructuredMesh.hpp"
+#include "fracas/mesh/StructuredMesh.hpp"
 
 namespace fracas::mesh {
 

@@ -2,7 +2,7 @@
 // Source = structured: a regular grid of cells, each split into two right triangles. The diagonals alternate
 // like a checkerboard so that the mesh has no preferred diagonal direction.
 #include "fracas/MeshData.hpp"
-#include "mesh/MeshSettings.hpp"
+#include "fracas/mesh/MeshSettings.hpp"
 
 namespace fracas::mesh {
 

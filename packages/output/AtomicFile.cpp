@@ -1,4 +1,4 @@
-#include "output/AtomicFile.hpp"
+#include "fracas/output/AtomicFile.hpp"
 
 #include "fracas/Errors.hpp"
 

@@ -1,13 +1,13 @@
-#include "output/Checkpoint.hpp"
+#include "fracas/output/Checkpoint.hpp"
 
 #include "fracas/Errors.hpp"
-#include "output/AtomicFile.hpp"
-#include "output/CheckpointFiles.hpp"
-#include "output/Checksum.hpp"
-#include "output/FieldTransfer.hpp"
-#include "output/Hdf5Io.hpp"
-#include "output/RunOnRoot.hpp"
-#include "output/SnapshotLayout.hpp"
+#include "fracas/output/AtomicFile.hpp"
+#include "fracas/output/CheckpointFiles.hpp"
+#include "fracas/output/Checksum.hpp"
+#include "fracas/output/FieldTransfer.hpp"
+#include "fracas/output/Hdf5Io.hpp"
+#include "fracas/output/RunOnRoot.hpp"
+#include "fracas/output/SnapshotLayout.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 

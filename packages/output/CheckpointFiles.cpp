@@ -1,4 +1,4 @@
-#include "output/CheckpointFiles.hpp"
+#include "fracas/output/CheckpointFiles.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "output/FieldTransfer.hpp"
+#include "fracas/output/FieldTransfer.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 

@@ -1,5 +1,5 @@
-#include "output/Hdf5Io.hpp"
-#include "output/Hdf5Status.hpp"
+#include "fracas/output/Hdf5Io.hpp"
+#include "fracas/output/Hdf5Status.hpp"
 
 #include "fracas/Errors.hpp"
 

@@ -1,4 +1,4 @@
-#include "output/ResultStamp.hpp"
+#include "fracas/output/ResultStamp.hpp"
 
 #include "fracas/Errors.hpp"
 

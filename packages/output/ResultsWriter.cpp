@@ -1,11 +1,11 @@
-#include "output/ResultsWriter.hpp"
+#include "fracas/output/ResultsWriter.hpp"
 
 #include "fracas/Errors.hpp"
-#include "output/AtomicFile.hpp"
-#include "output/FieldTransfer.hpp"
-#include "output/Hdf5Io.hpp"
-#include "output/RunOnRoot.hpp"
-#include "output/XdmfDocument.hpp"
+#include "fracas/output/AtomicFile.hpp"
+#include "fracas/output/FieldTransfer.hpp"
+#include "fracas/output/Hdf5Io.hpp"
+#include "fracas/output/RunOnRoot.hpp"
+#include "fracas/output/XdmfDocument.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 

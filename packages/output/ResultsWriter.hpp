@@ -4,7 +4,7 @@
 // touches the files; every public call is collective and all ranks throw together.
 #include "fracas/Discretization.hpp"
 #include "fracas/StateRegistry.hpp"
-#include "output/SnapshotLayout.hpp"
+#include "fracas/output/SnapshotLayout.hpp"
 
 #include <string>
 #include <vector>

@@ -1,9 +1,9 @@
-#include "output/RunDirectory.hpp"
+#include "fracas/output/RunDirectory.hpp"
 
 #include "fracas/Errors.hpp"
-#include "output/CheckpointFiles.hpp"
-#include "output/ResultStamp.hpp"
-#include "output/RunOnRoot.hpp"
+#include "fracas/output/CheckpointFiles.hpp"
+#include "fracas/output/ResultStamp.hpp"
+#include "fracas/output/RunOnRoot.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -1,4 +1,4 @@
-#include "output/RunOnRoot.hpp"
+#include "fracas/output/RunOnRoot.hpp"
 
 #include "fracas/Errors.hpp"
 

@@ -1,4 +1,4 @@
-#include "output/SnapshotLayout.hpp"
+#include "fracas/output/SnapshotLayout.hpp"
 
 #include "fracas/Errors.hpp"
 

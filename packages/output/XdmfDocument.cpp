@@ -1,4 +1,4 @@
-#include "output/XdmfDocument.hpp"
+#include "fracas/output/XdmfDocument.hpp"
 
 #include <charconv>
 #include <sstream>

@@ -1,7 +1,7 @@
 #pragma once
 // The XDMF description of fields.h5 that ParaView opens: a temporal collection with one grid per snapshot,
 // all sharing the mesh datasets. See XdmfDocument.cpp for how each kind of field is shown.
-#include "output/SnapshotLayout.hpp"
+#include "fracas/output/SnapshotLayout.hpp"
 
 #include <string>
 #include <vector>

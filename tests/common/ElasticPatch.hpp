@@ -1,8 +1,8 @@
 #pragma once
 // One elasticity module on a small unstructured mesh, driven directly (no integrator): for element-level tests.
-#include "elasticity/ElasticityModule.hpp"
-#include "mesh/MeshBuilder.hpp"
-#include "mesh/Partition.hpp"
+#include "fracas/elasticity/ElasticityModule.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
+#include "fracas/mesh/Partition.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Core.hpp>

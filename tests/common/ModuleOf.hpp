@@ -1,6 +1,6 @@
 #pragma once
 // The module of type M that a built scene holds (tests look inside the damage zone, the contact search, ...).
-#include "driver/Scene.hpp"
+#include "fracas/driver/Scene.hpp"
 
 #include <stdexcept>
 

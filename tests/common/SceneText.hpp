@@ -1,7 +1,7 @@
 #pragma once
 // Helpers for tests that build scenes from XML text.
-#include "driver/BuiltinModules.hpp"
-#include "driver/Scene.hpp"
+#include "fracas/driver/BuiltinModules.hpp"
+#include "fracas/driver/Scene.hpp"
 #include "fracas/Errors.hpp"
 
 #include <Tpetra_Core.hpp>

@@ -4,10 +4,10 @@
 // covers a whole mesh (every edge an interface, every face in the search), for random displacements up to about
 // one element: the binned search must give exactly the brute-force pairs. At rest it finds nothing (neighbours
 // touch but are left to their interface pairs); a fragment pushed into its neighbours is found.
-#include "contact/ContactSurfaces.hpp"
-#include "contact/TriangleSearch.hpp"
-#include "mesh/DamageZoneSplit.hpp"
-#include "mesh/MeshBuilder.hpp"
+#include "fracas/contact/ContactSurfaces.hpp"
+#include "fracas/contact/TriangleSearch.hpp"
+#include "fracas/mesh/DamageZoneSplit.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // element touching an owned node is local; for a damage zone, whose elements share no nodes and are joined by
 // interfaces, also the element across each interface of such an element (MeshData::coupledElements).
 #include "fracas/Discretization.hpp"
-#include "mesh/DamageZoneSplit.hpp"
-#include "mesh/MeshBuilder.hpp"
-#include "mesh/Partition.hpp"
+#include "fracas/mesh/DamageZoneSplit.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
+#include "fracas/mesh/Partition.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Core.hpp>

@@ -1,6 +1,6 @@
 // The nucleation patch's weights: the weighted tributary lengths add up to the patch length exactly, wherever
 // the nodes fall, and the patch centre is the projection of the given point on the fault.
-#include "faults/NucleationWeights.hpp"
+#include "fracas/faults/NucleationWeights.hpp"
 
 #include <gtest/gtest.h>
 

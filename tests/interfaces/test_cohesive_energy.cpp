@@ -5,8 +5,8 @@
 // G_iC its scene asks for, elastic branches dissipate nothing, and work - stored - dissipated is the
 // trapezoidal rule's error, which vanishes as the steps shrink.
 #include "fracas/Errors.hpp"
-#include "interfaces/CohesiveLaw.hpp"
-#include "interfaces/DamageParameters.hpp"
+#include "fracas/interfaces/CohesiveLaw.hpp"
+#include "fracas/interfaces/DamageParameters.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // opening or pure slip takes the work G_IC or G_IIC asked for (the area under the whole curve, elastic branch
 // included, at any h), D and D^T follow their formulas, and unloading then reloading follows the damaged curve.
 // The tables' G (0.7 kJ = 8 MPa x 0.18 mm / 2, 5.0 kJ = 24.5 MPa x 0.41 mm / 2) are 720 J and 5022.5 J rounded.
-#include "interfaces/CohesiveLaw.hpp"
+#include "fracas/interfaces/CohesiveLaw.hpp"
 
 #include <gtest/gtest.h>
 

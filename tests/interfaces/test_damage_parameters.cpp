@@ -3,7 +3,7 @@
 // 0.41 / 0.35 mm from G_IIC = 5 kJ/m^2 as in the tables, which the law reaches as h / p^c -> 0), and the errors
 // for negative derived cohesion and bad friction.
 #include "fracas/Errors.hpp"
-#include "interfaces/DamageParameters.hpp"
+#include "fracas/interfaces/DamageParameters.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The energy of one interface end's friction, kept as InterfaceKernel keeps it: friction heats by the integral
 // of mu p over the slip path, and by what its elastic spring lets go when the pressure falls; the heat never
 // decreases, and the trapezoidal work minus spring energy minus heat vanishes as the steps shrink.
-#include "interfaces/CohesiveLaw.hpp"
+#include "fracas/interfaces/CohesiveLaw.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // break when the applied stress reaches the interface strength the law was given: C_I^p in uniaxial tension,
 // C_II^p + f_s sigma_n in shear under confinement (Mohr-Coulomb, docs/physics.md), within 2 %.
 #include "SceneText.hpp"
-#include "interfaces/DamageZoneModule.hpp"
+#include "fracas/interfaces/DamageZoneModule.hpp"
 
 #include "ModuleOf.hpp"
 

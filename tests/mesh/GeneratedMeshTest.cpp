@@ -1,7 +1,7 @@
 // Source = generate: embedded lines followed exactly by mesh edges, sizes near and far, boundaries.
 #include "MeshTestSupport.hpp"
-#include "mesh/MeshBuilder.hpp"
-#include "mesh/MeshQuality.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
+#include "fracas/mesh/MeshQuality.hpp"
 
 #include <gtest/gtest.h>
 

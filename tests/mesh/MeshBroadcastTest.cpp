@@ -1,7 +1,7 @@
 // Only rank 0 builds; every rank ends with rank 0's mesh, or with rank 0's error.
 #include "MeshTestSupport.hpp"
-#include "mesh/MeshBroadcast.hpp"
-#include "mesh/MeshBuilder.hpp"
+#include "fracas/mesh/MeshBroadcast.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
 
 #include <Teuchos_DefaultComm.hpp>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Source = file: a mesh written by gmsh (formats 4.1 and 2.2) and hand-written files read back.
 #include "MeshTestSupport.hpp"
-#include "mesh/MeshBuilder.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
 
 #include <gmsh.h>
 #include <gtest/gtest.h>

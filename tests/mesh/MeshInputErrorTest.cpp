@@ -1,6 +1,6 @@
 // Everything the user can get wrong in Scene->Mesh is an InputError whose message names the cause.
 #include "MeshTestSupport.hpp"
-#include "mesh/MeshBuilder.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
 
 #include <gtest/gtest.h>
 

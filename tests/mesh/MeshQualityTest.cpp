@@ -1,6 +1,6 @@
 // checkMesh: statistics of known triangles, and bad elements named.
 #include "MeshTestSupport.hpp"
-#include "mesh/MeshQuality.hpp"
+#include "fracas/mesh/MeshQuality.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // partitionElements: every element in a part, no part empty, balanced, repeatable.
 #include "MeshTestSupport.hpp"
-#include "mesh/MeshBuilder.hpp"
-#include "mesh/Partition.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
+#include "fracas/mesh/Partition.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Source = structured: counts, area, orientation, checkerboard diagonals and ordered boundaries.
 #include "MeshTestSupport.hpp"
-#include "mesh/MeshBuilder.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // Splitting the damage zone: inside triangles own their nodes, outside ones keep the continuum, every edge with
 // an inside neighbour is an interface. Expectations come from the original triangles and coordinates.
 #include "MeshTestSupport.hpp"
-#include "mesh/DamageZoneSplit.hpp"
-#include "mesh/FaultSplit.hpp"
-#include "mesh/MeshBuilder.hpp"
+#include "fracas/mesh/DamageZoneSplit.hpp"
+#include "fracas/mesh/FaultSplit.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
 
 #include <gtest/gtest.h>
 

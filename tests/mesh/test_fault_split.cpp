@@ -1,8 +1,8 @@
 // Splitting a generated mesh along an embedded line: duplicates on the minus (right-hand) side, tips joined,
 // ends on the boundary split, boundaries following their triangles. Sides are checked from coordinates.
 #include "MeshTestSupport.hpp"
-#include "mesh/FaultSplit.hpp"
-#include "mesh/MeshBuilder.hpp"
+#include "fracas/mesh/FaultSplit.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
 
 #include <gtest/gtest.h>
 

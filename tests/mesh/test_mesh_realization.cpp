@@ -1,8 +1,8 @@
 // Mesh realizations: a realization moves the nodes off the boundaries and lines, so it is another mesh with the
 // same faults and sides, and its triangles stay valid; the same seed gives the same mesh, another seed another.
 #include "MeshTestSupport.hpp"
-#include "mesh/MeshBuilder.hpp"
-#include "mesh/MeshQuality.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
+#include "fracas/mesh/MeshQuality.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // neighbours in memory. Nodes by first use: the mesh is the same mesh (every triangle, boundary, line, tie and
 // interface names the same points as before), and the nodes now come in the order the elements first use them.
 #include "MeshTestSupport.hpp"
-#include "mesh/DamageZoneSplit.hpp"
-#include "mesh/MeshBuilder.hpp"
-#include "mesh/MeshOrder.hpp"
+#include "fracas/mesh/DamageZoneSplit.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
+#include "fracas/mesh/MeshOrder.hpp"
 
 #include <gtest/gtest.h>
 

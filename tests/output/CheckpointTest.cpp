@@ -3,7 +3,7 @@
 #include "PlainHdf5.hpp"
 
 #include "fracas/Errors.hpp"
-#include "output/Checkpoint.hpp"
+#include "fracas/output/Checkpoint.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 #include "PlainHdf5.hpp"
 
 #include "fracas/Errors.hpp"
-#include "output/ResultsWriter.hpp"
+#include "fracas/output/ResultsWriter.hpp"
 
 #include <gtest/gtest.h>
 

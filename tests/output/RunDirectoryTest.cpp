@@ -2,8 +2,8 @@
 #include "OutputFixture.hpp"
 
 #include "fracas/Errors.hpp"
-#include "output/ResultStamp.hpp"
-#include "output/RunDirectory.hpp"
+#include "fracas/output/ResultStamp.hpp"
+#include "fracas/output/RunDirectory.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // that segment's normal, tau0 = t . sigma0 . n and sigma_n = n . sigma0 . n, to 1e-10 of sigma_n, whichever
 // method holds the fault (split nodes, penalty, or the interfaces of a damage zone around it).
 #include "SceneText.hpp"
-#include "faults/FaultModule.hpp"
+#include "fracas/faults/FaultModule.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 // -6.6e8 J/m in the first, 18x and 26x the sum of h G in the last): a box fragmenting under a strong pulse with
 // the contact search, and the quick planar damage scene as it is and with p^c = 10 E.
 #include "SceneText.hpp"
-#include "driver/EnergyLog.hpp"
-#include "interfaces/DamageZoneModule.hpp"
+#include "fracas/driver/EnergyLog.hpp"
+#include "fracas/interfaces/DamageZoneModule.hpp"
 
 #include "ModuleOf.hpp"
 

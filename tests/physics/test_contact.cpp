@@ -2,12 +2,12 @@
 // Against independent expectations: momentum is conserved to 1e-10 (contact forces are equal and opposite), the
 // blocks interpenetrate by less than 1 % of the element size, they bounce apart, and friction does what Coulomb
 // says: sliding, the tangential impulse is f times the normal impulse; sticking, it stays below that.
-#include "contact/ContactModule.hpp"
-#include "driver/BuiltinModules.hpp"
-#include "elasticity/ElasticityModule.hpp"
+#include "fracas/contact/ContactModule.hpp"
+#include "fracas/driver/BuiltinModules.hpp"
+#include "fracas/elasticity/ElasticityModule.hpp"
 #include "fracas/ExplicitIntegrator.hpp"
-#include "mesh/MeshBuilder.hpp"
-#include "mesh/Partition.hpp"
+#include "fracas/mesh/MeshBuilder.hpp"
+#include "fracas/mesh/Partition.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Core.hpp>

@@ -2,7 +2,7 @@
 // nothing to set it off stays at rest, and a static crack with a uniform stress drop has the slip of the
 // plane-strain elastic solution 2 (1 - nu) dtau / mu sqrt(a^2 - x^2).
 #include "SceneText.hpp"
-#include "faults/SplitNodeFault.hpp"
+#include "fracas/faults/SplitNodeFault.hpp"
 
 #include <gtest/gtest.h>
 

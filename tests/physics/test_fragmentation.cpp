@@ -7,9 +7,9 @@
 // the broken interfaces (Scene->Contact, Broken interfaces): every broken interface's two faces, and only those,
 // join the search, and the run stays as stable.
 #include "SceneText.hpp"
-#include "contact/ContactModule.hpp"
-#include "driver/EnergyLog.hpp"
-#include "interfaces/DamageZoneModule.hpp"
+#include "fracas/contact/ContactModule.hpp"
+#include "fracas/driver/EnergyLog.hpp"
+#include "fracas/interfaces/DamageZoneModule.hpp"
 
 #include "ModuleOf.hpp"
 

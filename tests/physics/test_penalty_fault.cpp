@@ -3,7 +3,7 @@
 // +-10 R0 when the split-node method says it does.
 #include "SceneText.hpp"
 #include "SlidingBlock.hpp"
-#include "faults/PenaltyFault.hpp"
+#include "fracas/faults/PenaltyFault.hpp"
 
 #include <gtest/gtest.h>
 

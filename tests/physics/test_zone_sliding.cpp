@@ -5,8 +5,8 @@
 // carry f_d times its normal load (within 1 %), with the energy budget closed, at 1 and 2 ranks alike.
 #include "SceneText.hpp"
 #include "SlidingBlock.hpp"
-#include "contact/ContactModule.hpp"
-#include "driver/EnergyLog.hpp"
+#include "fracas/contact/ContactModule.hpp"
+#include "fracas/driver/EnergyLog.hpp"
 #include "fracas/EnergyLedger.hpp"
 
 #include <gtest/gtest.h>

@@ -20,8 +20,11 @@ endif()
 find_package(benchmark QUIET)
 
 set(FRACAS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+include(${FRACAS_SOURCE_DIR}/cmake/FracasIncludeTree.cmake)
+fracas_package_include_tree("${CMAKE_CURRENT_BINARY_DIR}/package-include" "${FRACAS_SOURCE_DIR}")
 add_library(fracas_kernels INTERFACE)
-target_include_directories(fracas_kernels INTERFACE ${FRACAS_SOURCE_DIR}/src ${FRACAS_SOURCE_DIR}/packages
+target_include_directories(fracas_kernels INTERFACE ${FRACAS_SOURCE_DIR}/src
+                                                    ${CMAKE_CURRENT_BINARY_DIR}/package-include
                                                     ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fracas_kernels INTERFACE ${kokkos_target})
 

@@ -2,10 +2,10 @@
 // Inputs for the portability tests and benchmarks: every Fracas kernel that needs only Kokkos (element forces
 // and the slot gather, interface tractions with the damage update, contact pairs), fed with the same seeded
 // random data on any execution space, run on that space, and its outputs copied to host vectors to compare.
-#include "contact/ContactKernel.hpp"
-#include "elasticity/CstKernel.hpp"
+#include "fracas/contact/ContactKernel.hpp"
+#include "fracas/elasticity/CstKernel.hpp"
 #include "fracas/SlotGather.hpp"
-#include "interfaces/InterfaceKernel.hpp"
+#include "fracas/interfaces/InterfaceKernel.hpp"
 
 #include <Kokkos_Core.hpp>
 

@@ -1,8 +1,8 @@
 // A host application: it adds its own physics module to the built-in ones and runs a scene that asks for it.
 // It checks that the module was composed in (called once per force evaluation) and that the run finished.
-#include <driver/BuiltinModules.hpp>
-#include <driver/RunLoop.hpp>
-#include <driver/Scene.hpp>
+#include <fracas/driver/BuiltinModules.hpp>
+#include <fracas/driver/RunLoop.hpp>
+#include <fracas/driver/Scene.hpp>
 #include <fracas/Parameters.hpp>
 
 #include <Tpetra_Core.hpp>

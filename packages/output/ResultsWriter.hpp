@@ -5,7 +5,7 @@
 #include "fracas/Discretization.hpp"
 #include "fracas/RecordSchedule.hpp"
 #include "fracas/StateRegistry.hpp"
-#include "output/SnapshotLayout.hpp"
+#include "fracas/output/SnapshotLayout.hpp"
 
 #include <string>
 #include <vector>

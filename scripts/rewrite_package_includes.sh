@@ -7,7 +7,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 [ $# -gt 0 ] || set -- src packages app tests bench
-packages='boundaries|contact|driver|elasticity|faults|interfaces|mesh|output'
+packages='boundaries|contact|driver|elasticity|faults|interfaces|mesh|output|stations'
 grep -rlE --include='*.hpp' --include='*.cpp' --include='*.h' --include='*.cc' \
      "^[[:space:]]*#[[:space:]]*include[[:space:]]*[\"<](${packages})/" "$@" |
   while IFS= read -r file; do

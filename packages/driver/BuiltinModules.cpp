@@ -5,6 +5,7 @@
 #include "fracas/elasticity/ElasticityFactory.hpp"
 #include "fracas/faults/FaultFactory.hpp"
 #include "fracas/interfaces/DamageZoneFactory.hpp"
+#include "fracas/stations/StationsFactory.hpp"
 
 namespace fracas::driver {
 
@@ -16,6 +17,8 @@ ModuleRegistry builtinModules() {
   interfaces::registerDamageZoneModules(registry);
   faults::registerFaultModules(registry);
   contact::registerContactModules(registry);
+  // Last: stations read the elasticity and the faults.
+  stations::registerStationModules(registry);
   return registry;
 }
 

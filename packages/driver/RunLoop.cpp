@@ -238,11 +238,13 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
       }
       if (checkpointEvery > 0 && s % checkpointEvery == 0 && !last)
         output.time([&] {
+          for (const auto& m : integrator.modules()) m->flushOutput();
           writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep,
                           scene.record());
         });
       const bool stopNow = options.stopAfterSteps >= 0 && s - firstStep >= options.stopAfterSteps;
       if (!last && (stopNow || (s % signalCheckEvery == 0 && stopRequested(comm)))) {
+        for (const auto& m : integrator.modules()) m->flushOutput();
         writeCheckpoint(directory.checkpointPath(), mesh, registry, s, integrator.time(), settings.checkpoint.keep,
                         scene.record());
         if (root)
@@ -288,6 +290,13 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     }
     return RunOutcome::Finished;
   } catch (const RunError&) {
+    // What the modules kept of their output is worth having to see how the run failed.
+    for (const auto& m : integrator.modules()) {
+      try {
+        m->flushOutput();
+      } catch (const std::exception&) {
+      }
+    }
     directory.fail();
     throw;
   }

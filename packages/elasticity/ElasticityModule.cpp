@@ -215,6 +215,27 @@ void ElasticityModule::addEnergy(const StepState& state, EnergyLedger& ledger) c
     ledger.add("mass damping", EnergyKind::Dissipated, sumOf(massDampingDissipation_));
 }
 
+namespace {
+
+// sigma = F S F^T / det F of element e for the displacement u (host views).
+template <class Nodes, class Gradients, class Displacement>
+std::array<double, 3> elementCauchyStress(int e, const Nodes& nodes, const Gradients& gradN, const Displacement& u,
+                                          const ElasticConstants& constants) {
+  double g[3][2];
+  int n[3];
+  loadElement(e, nodes, gradN, n, g);
+  const ElementStrain s = elementStrain(g, n, u);
+  double S[3], FS[2][2];
+  referenceStateStress(constants, s.E, S);
+  firstPiola(s.F, S, FS);
+  const auto& F = s.F;
+  const double J = F[0][0] * F[1][1] - F[0][1] * F[1][0];
+  return {(FS[0][0] * F[0][0] + FS[0][1] * F[0][1]) / J, (FS[1][0] * F[1][0] + FS[1][1] * F[1][1]) / J,
+          (FS[0][0] * F[1][0] + FS[0][1] * F[1][1]) / J};
+}
+
+}  // namespace
+
 std::vector<double> ElasticityModule::ownedCauchyStress(const ConstNodalView& u) const {
   const auto owned = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->ownedElements());
   const auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->elementNodes());
@@ -222,22 +243,17 @@ std::vector<double> ElasticityModule::ownedCauchyStress(const ConstNodalView& u)
   const auto uh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
   std::vector<double> values(3 * owned.extent(0));
   for (size_t k = 0; k < owned.extent(0); ++k) {
-    const int e = owned(k);
-    double g[3][2];
-    int n[3];
-    loadElement(e, nodes, gradN, n, g);
-    const ElementStrain s = elementStrain(g, n, uh);
-    double S[3], FS[2][2];
-    referenceStateStress(constants_, s.E, S);
-    firstPiola(s.F, S, FS);
-    // sigma = F S F^T / det F
-    const auto& F = s.F;
-    const double J = F[0][0] * F[1][1] - F[0][1] * F[1][0];
-    values[3 * k + 0] = (FS[0][0] * F[0][0] + FS[0][1] * F[0][1]) / J;
-    values[3 * k + 1] = (FS[1][0] * F[1][0] + FS[1][1] * F[1][1]) / J;
-    values[3 * k + 2] = (FS[0][0] * F[1][0] + FS[0][1] * F[1][1]) / J;
+    const auto sigma = elementCauchyStress(owned(k), nodes, gradN, uh, constants_);
+    std::copy(sigma.begin(), sigma.end(), values.begin() + 3 * k);
   }
   return values;
+}
+
+std::array<double, 3> ElasticityModule::cauchyStress(int localElement) const {
+  const auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->elementNodes());
+  const auto gradN = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), geometry_.gradN);
+  const auto uh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), displacement_);
+  return elementCauchyStress(localElement, nodes, gradN, uh, constants_);
 }
 
 }  // namespace fracas::elasticity

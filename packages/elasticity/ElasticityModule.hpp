@@ -13,6 +13,7 @@
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <array>
 #include <vector>
 
 namespace fracas::elasticity {
@@ -47,6 +48,9 @@ class ElasticityModule : public Module {
 
   // Cauchy stress (xx, yy, xy) of the owned elements for the displacement `u` (overlap), entity-major.
   std::vector<double> ownedCauchyStress(const ConstNodalView& u) const;
+  // The same for one local element at the current displacement (for stations; host views, no copy on host
+  // backends).
+  std::array<double, 3> cauchyStress(int localElement) const;
 
  private:
   DampingParameters damping_;

@@ -34,6 +34,7 @@ class FaultModule : public Module {
   static constexpr int diagnosticColumns = 5;
   // The points of the time series, in fault order (position, along, normal, tangent, length).
   const std::vector<FaultNode>& points() const { return nodes_; }
+  const std::string& faultName() const { return spec_.name; }
 
   // Collective. On rank 0, one record of the time series in fault order: `values` N x 4 (slip, slip rate, shear
   // traction, normal traction) and `rupture` N (rupture time, -1 before); both empty elsewhere. The default

@@ -361,6 +361,36 @@ void PenaltyFault::registerState(StateRegistry& registry) {
   field("slip path", path_, 2 * ns);
   field("friction work", work_, 2 * ns);
   field("rupture time", ruptureTime_, ns);  // plus nodes
+  // What the fault's records read (ownedDiagnostics), as of the last force evaluation: a restarted run blends
+  // them into a record that falls between its first two steps.
+  field("relative slip", rel_, 2 * ns);
+  field("projection", xi_, 2 * ns);
+  // The line forces per side: the two sides share their tip nodes, so each side is its own node field.
+  const size_t nl = mine_ ? lineForce_.extent(0) / 2 : 0;
+  for (int side = 0; side < 2; ++side) {
+    std::vector<int> lineLid(nl);
+    auto line = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), side == 0 ? linePlus_ : lineMinus_);
+    for (size_t j = 0; j < nl; ++j) lineLid[j] = line(j);
+    const size_t first = side * nl;
+    FieldEntry force;
+    force.name = "fault " + spec_.name + (side == 0 ? " plus" : " minus") + " line force";
+    force.location = Location::Node;
+    force.components = {"x", "y"};
+    force.checkpoint = true;
+    force.read = [this, lineLid, first, nOwned](std::vector<double>& values) {
+      values.assign(2 * nOwned, 0.0);
+      auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), lineForce_);
+      for (size_t j = 0; j < lineLid.size(); ++j)
+        for (int d = 0; d < 2; ++d) values[2 * lineLid[j] + d] = f(first + j, d);
+    };
+    force.write = [this, lineLid, first](const std::vector<double>& values) {
+      auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), lineForce_);
+      for (size_t j = 0; j < lineLid.size(); ++j)
+        for (int d = 0; d < 2; ++d) f(first + j, d) = values.at(2 * lineLid[j] + d);
+      Kokkos::deep_copy(lineForce_, f);
+    };
+    registry.add(force);
+  }
 }
 
 void PenaltyFault::addForces(const StepState& state, NodalView force) {

@@ -72,6 +72,10 @@ void SplitNodeFault::registerState(StateRegistry& registry) {
   field("rupture time", ruptureTime_);
   field("friction work", work_);
   field("last slip rate", lastRate_);
+  // What the fault's records read, as of the last force evaluation: a restarted run blends them into a record
+  // that falls between its first two steps.
+  field("shear traction", tractionT_);
+  field("normal traction", tractionN_);
 }
 
 void SplitNodeFault::addCouplingForces(const StepState& state, NodalView force,

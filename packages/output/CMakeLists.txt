@@ -5,6 +5,7 @@ target_sources(fracas PRIVATE
   CheckpointFiles.cpp
   FieldTransfer.cpp
   Hdf5Io.cpp
+  SeriesFile.cpp
   ResultStamp.cpp
   ResultsWriter.cpp
   RunDirectory.cpp

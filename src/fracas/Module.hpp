@@ -100,6 +100,9 @@ class Module {
   // After a restart, the restored state of step `step` (already recorded before the interruption), for a series
   // whose next record time falls inside the next step and so blends this state with the next (RecordSchedule).
   virtual void resumeOutput(const StepState& state, long step) {}
+  // Writes what the module keeps in memory of its output, before a checkpoint (so that the files hold every
+  // record up to its step) and when a run fails. Not collective.
+  virtual void flushOutput() {}
 
   // What the module's arrays take on this rank, for --check.
   virtual MemoryUse memoryUse() const { return {}; }

@@ -1,12 +1,13 @@
 # Tests of the fracas executable: input errors, rank-count independence, checkpoint/restart.
 set(python /usr/bin/python3)
-foreach(name input_errors output_times output_fields hostile_scenes stability nucleation_patch ranks restart planar_ruptures damage_ruptures depth_series complex_faults study)
+foreach(name input_errors output_times output_fields stations hostile_scenes stability nucleation_patch ranks restart planar_ruptures damage_ruptures depth_series complex_faults study)
   add_test(NAME app_${name}
            COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py --fracas $<TARGET_FILE:fracas_app>
                    --mpirun ${FRACAS_MPIEXEC})
 endforeach()
 set_tests_properties(app_input_errors PROPERTIES LABELS "app;input")
 set_tests_properties(app_output_times PROPERTIES LABELS "app;output;restart")
+set_tests_properties(app_stations PROPERTIES LABELS "app;output;physics;mpi;restart" PROCESSORS 2)
 set_tests_properties(app_output_fields PROPERTIES LABELS "app;output;interfaces;mpi" PROCESSORS 2)
 set_tests_properties(app_hostile_scenes PROPERTIES LABELS "app;input;restart;reliability")
 # Hard cases stay numerically stable (docs/stability.md): about 90 s on one core.

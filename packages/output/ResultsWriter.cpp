@@ -55,16 +55,17 @@ std::vector<double> column(const std::vector<double>& values, size_t ncomp, size
 
 // The shapes ParaView reads (see XdmfDocument.cpp), in the snapshot's paraview/ group.
 void writeParaviewCopies(const hdf5::Object& snapshot, const SnapshotField& field, const std::vector<double>& values,
-                         hsize_t rows) {
+                         hsize_t rows, const std::string& unit) {
   if (!isPlanarVector(field) && !isSplitIntoComponents(field)) return;
   const hdf5::Object copies =
       snapshot.contains("paraview") ? snapshot.openGroup("paraview") : snapshot.createGroup("paraview");
   if (isPlanarVector(field)) {
-    copies.writeMatrix(field.name, paddedToThree(values), rows, 3);
+    copies.writeMatrix(field.name, paddedToThree(values), rows, 3).setAttribute("unit", unit);
     return;
   }
   for (size_t c = 0; c < field.components.size(); ++c)
-    copies.writeMatrix(componentName(field, static_cast<int>(c)), column(values, field.components.size(), c), rows, 1);
+    copies.writeMatrix(componentName(field, static_cast<int>(c)), column(values, field.components.size(), c), rows, 1)
+        .setAttribute("unit", unit);
 }
 
 bool isIndexName(const std::string& name) {
@@ -113,7 +114,7 @@ void ResultsWriter::createFile() const {
   {
     const hdf5::Object mesh = file.root().createGroup("mesh");
     mesh.writeMatrix("coordinates", coordinates, disc_.rootNodes().size(), 2).setAttribute("unit", std::string("m"));
-    mesh.writeMatrix("triangles", triangles, disc_.rootTriangles().size(), 3);
+    mesh.writeMatrix("triangles", triangles, disc_.rootTriangles().size(), 3).setAttribute("unit", std::string("1"));
     file.root().createGroup("snapshots");
   }
   file.close();
@@ -177,7 +178,7 @@ void ResultsWriter::writeSnapshot(long step, double time, double weight) {
         dataset.setAttribute("components", field.components);
         dataset.setAttribute("location", locationName(field.location));
         record.fields.push_back(describe(field));
-        writeParaviewCopies(group, record.fields.back(), values[f], rows);
+        writeParaviewCopies(group, record.fields.back(), values[f], rows, field.unit);
       }
     }
     file.close();

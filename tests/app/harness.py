@@ -83,6 +83,15 @@ def snapshots(h5_path):
     return out
 
 
+def datasets_without_unit(h5_path):
+    """The datasets of an HDF5 file that carry no "unit" attribute."""
+    missing = []
+    with h5py.File(h5_path, "r") as f:
+        f.visititems(lambda name, item: missing.append(name)
+                     if isinstance(item, h5py.Dataset) and "unit" not in item.attrs else None)
+    return missing
+
+
 def tree_digest(directory):
     """sha256 of every file under a directory, to show it was left untouched."""
     digest = {}

@@ -3,7 +3,8 @@
   close that update at every node without a dashpot (interior nodes of the elastic pulse) to round-off;
 - damage: per element the mean over its three sides of the interface damage D, so it lies in [0, 1] and its sum
   over the elements is 2/3 of the sum of D over the interfaces (each interface has two elements), read from
-  traces.h5; outside the damage zone it is 0; bitwise the same on 2 ranks."""
+  traces.h5; outside the damage zone it is 0; bitwise the same on 2 ranks;
+- every dataset of fields.h5 and faults.h5 carries its unit."""
 import os
 import re
 
@@ -81,6 +82,8 @@ class OutputFields(harness.WorkDirTest):
         centroid_y = xy[triangles, 1].mean(axis=1)
         half_width = float(re.search(r'name="Half width" type="double" value="([^"]+)"', text).group(1))
         self.assertEqual(np.count_nonzero(damage[np.abs(centroid_y) > half_width + 500]), 0)
+        for name in ("fields.h5", "faults.h5"):
+            self.assertEqual(harness.datasets_without_unit(os.path.join(results[1], name)), [], name)
         two = harness.snapshots(os.path.join(results[2], "fields.h5"))[-1][2]["damage"]
         self.assertTrue(np.array_equal(snaps[-1][2]["damage"], two))
 

@@ -108,6 +108,7 @@ class Stations(harness.WorkDirTest):
             component, '<Parameter name="node" type="Array(double)" value="{6000, 200}"/>'))
         results = os.path.join(directory, "results", "strip")
         stations = read_stations(os.path.join(results, "stations.h5"))
+        self.assertEqual(harness.datasets_without_unit(os.path.join(results, "stations.h5")), [])
         g_prime = np.sqrt(2.0) / W * np.exp(-0.5)  # max |d/dx exp(-(x/W)^2)|
         for name, x in (("near", 5000.0), ("far", 9000.0)):
             s = stations[name]

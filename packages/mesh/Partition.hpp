@@ -1,6 +1,6 @@
 #pragma once
-// Splits the elements into parts (one per rank) with METIS on the dual graph (elements sharing an edge are
-// neighbours), with a fixed seed: the same mesh and part count always give the same partition. Elements are
+// Splits the elements into parts (one per rank) with METIS on the dual graph (elements sharing an edge or joined
+// by a cohesive interface are neighbours), with a fixed seed: the same mesh and part count always give the same partition. Elements are
 // weighted by their work (the interfaces of a damage zone they compute).
 #include "fracas/MeshData.hpp"
 

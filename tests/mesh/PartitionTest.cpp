@@ -1,5 +1,7 @@
-// partitionElements: every element in a part, no part empty, balanced, repeatable.
+// partitionElements: every element in a part, no part empty, balanced, repeatable; a damage zone (elements
+// without shared nodes, joined by interfaces) is cut along a line, not scattered.
 #include "MeshTestSupport.hpp"
+#include "fracas/mesh/DamageZoneSplit.hpp"
 #include "fracas/mesh/MeshBuilder.hpp"
 #include "fracas/mesh/Partition.hpp"
 
@@ -42,6 +44,23 @@ TEST(Partition, GeneratedMeshIsBalancedToo) {
   std::vector<long long> sizes(4, 0);
   for (int p : part) ++sizes.at(p);
   for (long long s : sizes) EXPECT_LT(std::abs(s - mesh.triangles.size() / 4.0), 0.2 * mesh.triangles.size() / 4.0);
+}
+
+TEST(Partition, DamageZoneIsCutAlongALine) {
+  // 60 x 40 cells, every inner edge an interface (7 100): a straight cut crosses 40 to 60 cells, about a hundred
+  // interfaces; a partition blind to the interfaces cuts thousands.
+  MeshData mesh = gridMesh();
+  mesh.interfaces = splitDamageZone(mesh, [](double, double) { return true; }).interfaces;
+  ASSERT_GT(mesh.interfaces.size(), 7000u);
+  for (int parts : {2, 4}) {
+    const std::vector<int> part = partitionElements(mesh, parts);
+    size_t cut = 0;
+    for (const auto& edge : mesh.interfaces) cut += part[edge.elementA] != part[edge.elementB];
+    EXPECT_LT(cut, 150u * (parts - 1)) << parts << " parts";
+    std::vector<long long> work(parts, 0);
+    for (const auto& edge : mesh.interfaces) ++work[part[edge.elementA]];
+    for (long long w : work) EXPECT_LT(std::abs(w - static_cast<double>(mesh.interfaces.size()) / parts), 0.1 * mesh.interfaces.size() / parts);
+  }
 }
 
 TEST(Partition, OnePartNeedsNoMetis) {

@@ -36,18 +36,25 @@ add_library(Fracas::fracas ALIAS fracas)
 set_target_properties(fracas PROPERTIES EXPORT_NAME fracas VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR})
 # Every header is included as "fracas/...": src/ holds fracas/ (the core), the package tree fracas/<pkg> (links to
-# packages/<pkg>) and generated/ fracas/Version.hpp.
+# packages/<pkg>) and generated/ fracas/Version.hpp; installed, all of them lie under <prefix>/include/fracas/.
 include(FracasIncludeTree)
 fracas_package_include_tree("${PROJECT_BINARY_DIR}/package-include" "${PROJECT_SOURCE_DIR}")
 target_include_directories(fracas PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/package-include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fracas>)
-target_link_libraries(fracas PUBLIC Fracas::TrilinosDeps MPI::MPI_CXX
-                      PRIVATE METIS::METIS Gmsh::Gmsh HDF5OpenMPI::HDF5)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# HDF5 is public: the installed fracas/output/Hdf5Io.hpp includes hdf5.h.
+target_link_libraries(fracas PUBLIC Fracas::TrilinosDeps MPI::MPI_CXX HDF5OpenMPI::HDF5
+                      PRIVATE METIS::METIS Gmsh::Gmsh)
 target_compile_options(fracas PRIVATE -Wall -Wextra -Wno-unused-parameter)
 configure_file(cmake/Version.hpp.in "${PROJECT_BINARY_DIR}/generated/fracas/Version.hpp" @ONLY)
+
+# Installed executables find the installed libfracas (and dependencies outside the system's directories, such as a
+# source-built Trilinos) without LD_LIBRARY_PATH.
+file(RELATIVE_PATH _fracas_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${_fracas_bin_to_lib}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 add_subdirectory(src)
 add_subdirectory(packages)
@@ -66,12 +73,13 @@ include(CMakePackageConfigHelpers)
 install(TARGETS fracas EXPORT FracasTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY src/ packages/ "${PROJECT_BINARY_DIR}/generated/"
+install(DIRECTORY src/fracas/ "${PROJECT_BINARY_DIR}/generated/fracas/"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fracas FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY packages/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fracas FILES_MATCHING PATTERN "*.hpp")
 set(FRACAS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Fracas)
 install(EXPORT FracasTargets NAMESPACE Fracas:: DESTINATION ${FRACAS_CMAKE_DIR})
 configure_package_config_file(cmake/FracasConfig.cmake.in "${PROJECT_BINARY_DIR}/FracasConfig.cmake"
-                              INSTALL_DESTINATION ${FRACAS_CMAKE_DIR})
+                              INSTALL_DESTINATION ${FRACAS_CMAKE_DIR} PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/FracasConfigVersion.cmake"
                                  COMPATIBILITY SameMajorVersion)
 install(FILES "${PROJECT_BINARY_DIR}/FracasConfig.cmake" "${PROJECT_BINARY_DIR}/FracasConfigVersion.cmake"

@@ -26,7 +26,8 @@ Teuchos::ParameterList zoneValidParameters() {
   params::addDouble(valid, "Half width", 0.0, "m", "Band only: distance from the lines (> 0).", 0.0);
   params::addDoubleArray(valid, "Polygon", "m", "Polygon only: vertices x0, y0, x1, y1, ... (at least 3).");
   params::addDouble(valid, "Trace interval", 0.0, "s",
-                    "Simulated time between fracture trace files (traces.h5, traces.xmf); 0: at the end only.", 0.0);
+                    "Simulated time between the snapshots of the fracture traces' time series (traces.h5, "
+                    "traces.xmf), from t = 0; 0: at the end only.", 0.0);
   params::addSublist(valid, "Interface Law",
                      "Cohesion and friction of the zone's interfaces (Scene->Damage Zone->Interface Law below).");
   return valid;

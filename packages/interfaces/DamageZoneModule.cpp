@@ -1,7 +1,5 @@
 #include "fracas/interfaces/DamageZoneModule.hpp"
 
-#include "fracas/interfaces/TraceWriter.hpp"
-
 #include <cmath>
 #include <sstream>
 
@@ -33,6 +31,10 @@ void DamageZoneModule::addEnergy(const StepState& state, EnergyLedger& ledger) c
   ledger.add("interface springs", EnergyKind::Stored, e.stored);
 }
 
+void DamageZoneModule::openOutput(const std::string& directory, long resumeAfterStep) {
+  traces_ = std::make_unique<TraceWriter>(directory, resumeAfterStep);
+}
+
 void DamageZoneModule::writeOutput(const StepState& state, long step, bool last) {
   if (traceEvery_ == 0) traceEvery_ = traceInterval_ > 0.0 ? std::max(1L, std::lround(traceInterval_ / state.dt)) : -1;
   if (!last && (traceEvery_ < 0 || step % traceEvery_ != 0)) return;
@@ -46,7 +48,7 @@ void DamageZoneModule::writeOutput(const StepState& state, long step, bool last)
     traces.push_back({interfaces_.endPoint(g, 0), interfaces_.endPoint(g, 1), static_cast<long long>(g), v[0], v[1],
                       v[2], v[3]});
   }
-  writeTraces(directory_, traces, state.time, step);
+  traces_->write(traces, state.time, step);
 }
 
 }  // namespace fracas::interfaces

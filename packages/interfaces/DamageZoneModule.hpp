@@ -4,6 +4,7 @@
 // fracture traces (TraceWriter).
 #include "fracas/interfaces/DamageParameters.hpp"
 #include "fracas/interfaces/InterfaceSet.hpp"
+#include "fracas/interfaces/TraceWriter.hpp"
 
 #include <memory>
 
@@ -11,7 +12,7 @@ namespace fracas::interfaces {
 
 class DamageZoneModule : public Module {
  public:
-  // `traceInterval`: simulated time between trace files [s]; 0: at the end of the run only.
+  // `traceInterval`: simulated time between trace snapshots [s]; 0: at the end of the run only.
   DamageZoneModule(InterfaceSet interfaces, DamageParameters parameters, double traceInterval,
                    std::vector<std::pair<std::string, std::string>> derived);
   std::string name() const override;
@@ -24,7 +25,7 @@ class DamageZoneModule : public Module {
   std::string springBoundReason() const override;
   MemoryUse memoryUse() const override { return interfaces_.memoryUse(); }
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
-  void openOutput(const std::string& directory, long resumeAfterStep) override { directory_ = directory; }
+  void openOutput(const std::string& directory, long resumeAfterStep) override;
   void writeOutput(const StepState& state, long step, bool last) override;
   std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
   const InterfaceSet& interfaces() const { return interfaces_; }
@@ -36,7 +37,7 @@ class DamageZoneModule : public Module {
   DamageParameters parameters_;
   double traceInterval_;
   std::vector<std::pair<std::string, std::string>> derived_;
-  std::string directory_;
+  std::unique_ptr<TraceWriter> traces_;
   long traceEvery_ = 0;
 };
 

@@ -140,6 +140,11 @@ void Object::unlink(const std::string& name) const {
   if (H5Ldelete(id_, name.c_str(), H5P_DEFAULT) < 0) fail("delete", childPath(name));
 }
 
+void Object::link(const Object& target, const std::string& name) const {
+  if (H5Lcreate_hard(target.id(), ".", id_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT) < 0)
+    fail("link " + target.path() + " as", childPath(name));
+}
+
 namespace {
 Object writeMatrixOfType(const Object& parent, const std::string& name, hid_t type, const void* values,
                          hsize_t rows, hsize_t cols) {

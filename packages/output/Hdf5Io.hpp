@@ -36,6 +36,8 @@ class Object {
   Object openGroup(const std::string& name) const;
   Object openDataset(const std::string& name) const;
   void unlink(const std::string& name) const;
+  // Gives `target` (an object of the same file) a second name, `name` in this group: one object, two paths.
+  void link(const Object& target, const std::string& name) const;
 
   // 2-D datasets, row-major; stored in the native types so that a read returns the very bits written.
   Object writeMatrix(const std::string& name, const std::vector<double>& values, hsize_t rows, hsize_t cols) const;

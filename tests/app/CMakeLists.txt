@@ -1,6 +1,6 @@
 # Tests of the fracas executable: input errors, rank-count independence, checkpoint/restart.
 set(python /usr/bin/python3)
-foreach(name input_errors hostile_scenes stability nucleation_patch ranks restart planar_ruptures damage_ruptures depth_series complex_faults study)
+foreach(name input_errors hostile_scenes stability nucleation_patch ranks restart planar_ruptures damage_ruptures depth_series complex_faults study traces)
   add_test(NAME app_${name}
            COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py --fracas $<TARGET_FILE:fracas_app>
                    --mpirun ${FRACAS_MPIEXEC})
@@ -24,6 +24,8 @@ add_test(NAME rupture_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(rupture_analysis PROPERTIES LABELS "unit;faults")
 set_tests_properties(app_damage_ruptures PROPERTIES LABELS "app;physics;interfaces;mpi;restart" PROCESSORS 2)
 set_tests_properties(app_depth_series PROPERTIES LABELS "app;interfaces")
+# The fracture traces as a time series, read back from traces.h5 and traces.xmf (and ParaView where installed).
+set_tests_properties(app_traces PROPERTIES LABELS "app;interfaces;restart;mpi" PROCESSORS 2)
 
 # The rough-fault generator (scripts/fault_geometry.py): its spectrum and seeds (no fracas run).
 add_test(NAME rough_fault COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rough_fault.py)

@@ -26,6 +26,12 @@ def scene(name):
         return f.read()
 
 
+def final_traces(path):
+    """The final state of a traces.h5: its root datasets (the snapshots of the series are in /snapshots)."""
+    with h5py.File(path, "r") as f:
+        return {k: np.array(f[k]) for k in f if isinstance(f[k], h5py.Dataset)}
+
+
 def high_cohesion(text):
     """The same scene with cohesion far beyond any stress: the paper's model without damage."""
     text = re.sub(r'(name="Tensile strength" type="double" value=")[^"]*', r"\g<1>1e12", text)
@@ -60,8 +66,7 @@ class DamageRuptures(unittest.TestCase):
             return {k: np.array(f["fault"][k]) for k in ("nodes", "rupture_time", "slip", "slip_rate", "time")}
 
     def traces(self, label):
-        with h5py.File(os.path.join(self.runs[label], "traces.h5"), "r") as f:
-            return {k: np.array(f[k]) for k in f}
+        return final_traces(os.path.join(self.runs[label], "traces.h5"))
 
     def arrival(self, label, x):
         g = self.fault(label)
@@ -114,8 +119,7 @@ class DamageRuptures(unittest.TestCase):
         stopped = harness.run_fracas(["--quiet", "--stop-after", "9000", path], cwd=directory, timeout=900)
         self.assertEqual(stopped.returncode, 130, stopped.stdout + stopped.stderr)
         harness.run_fracas(["--quiet", "--restart", path], ranks=2, cwd=directory, check=True, timeout=900)
-        with h5py.File(os.path.join(directory, "results", DAMAGE, "traces.h5"), "r") as f:
-            restarted = {k: np.array(f[k]) for k in f}
+        restarted = final_traces(os.path.join(directory, "results", DAMAGE, "traces.h5"))
         reference = self.traces("damage")
         for name in reference:
             self.assertTrue(np.array_equal(reference[name], restarted[name]), f"traces {name} differ after restart")

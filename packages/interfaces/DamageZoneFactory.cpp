@@ -27,7 +27,8 @@ Teuchos::ParameterList zoneValidParameters() {
   params::addDoubleArray(valid, "Polygon", "m", "Polygon only: vertices x0, y0, x1, y1, ... (at least 3).");
   params::addDouble(valid, "Trace interval", 0.0, "s",
                     "Simulated time between the snapshots of the fracture traces' time series (traces.h5, "
-                    "traces.xmf), from t = 0; 0: at the end only.", 0.0);
+                    "traces.xmf), from t = 0, at its multiples: D blended from the steps around a time between steps, the "
+                    "interfaces that weakened or broke after it left out; 0: at the end only.", 0.0);
   params::addSublist(valid, "Interface Law",
                      "Cohesion and friction of the zone's interfaces (Scene->Damage Zone->Interface Law below).");
   return valid;

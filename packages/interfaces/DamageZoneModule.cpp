@@ -41,11 +41,38 @@ void DamageZoneModule::openOutput(const std::string& directory, long resumeAfter
   traces_ = std::make_unique<TraceWriter>(directory, resumeAfterStep);
 }
 
+const RecordSchedule& DamageZoneModule::traceSchedule(double dt) {
+  if (!traceSchedule_) traceSchedule_.emplace(traceInterval_, dt, 1);
+  return *traceSchedule_;
+}
+
+void DamageZoneModule::keepTraces() { traceBlend_.keep(interfaces_.rootTraceValues()); }
+
+void DamageZoneModule::resumeOutput(const StepState& state, long step) {
+  if (traceInterval_ > 0.0 && traceSchedule(state.dt).keepForNext(step, state.time)) keepTraces();
+}
+
 void DamageZoneModule::writeOutput(const StepState& state, long step, bool last) {
-  if (traceEvery_ == 0) traceEvery_ = traceInterval_ > 0.0 ? std::max(1L, std::lround(traceInterval_ / state.dt)) : -1;
-  if (!last && (traceEvery_ < 0 || step % traceEvery_ != 0)) return;
-  const auto values = interfaces_.rootTraceValues();
+  // Trace interval 0: the final state only.
+  const RecordSchedule& when = traceSchedule(state.dt);
+  const RecordSchedule::Due due = traceInterval_ > 0.0 ? when.due(step, state.time, last)
+                                                       : RecordSchedule::Due{last, state.time, 1.0};
+  if (due.record) writeTraces(interfaces_.rootTraceValues(), due, step);
+  if (traceInterval_ > 0.0 && when.keepForNext(step, state.time)) keepTraces();
+}
+
+void DamageZoneModule::writeTraces(std::vector<double> values, const RecordSchedule::Due& due, long step) {
   if (values.empty()) return;  // not rank 0
+  // At a trace time between two steps: D and D^T blended from the steps around it; an interface that reached its
+  // strength or broke after that time had not yet.
+  const std::vector<double> after = values;
+  values = traceBlend_.blend(std::move(values), due.weight);
+  for (size_t g = 0; 4 * g < values.size(); ++g) {
+    double* v = &values[4 * g];
+    v[0] = after[4 * g];
+    v[1] = after[4 * g + 1] > due.time ? -1.0 : after[4 * g + 1];
+    if (v[0] > due.time) v[0] = -1.0, v[2] = 0.0, v[3] = 0.0;  // it weakened after the trace time
+  }
   const auto& inputs = interfaces_.inputs();
   std::vector<Trace> traces;
   for (size_t g = 0; g < inputs.size(); ++g) {
@@ -54,7 +81,7 @@ void DamageZoneModule::writeOutput(const StepState& state, long step, bool last)
     traces.push_back({interfaces_.endPoint(g, 0), interfaces_.endPoint(g, 1), static_cast<long long>(g), v[0], v[1],
                       v[2], v[3]});
   }
-  traces_->write(traces, state.time, step);
+  traces_->write(traces, due.time, step);
 }
 
 }  // namespace fracas::interfaces

@@ -5,14 +5,17 @@
 #include "fracas/interfaces/DamageParameters.hpp"
 #include "fracas/interfaces/InterfaceSet.hpp"
 #include "fracas/interfaces/TraceWriter.hpp"
+#include "fracas/RecordSchedule.hpp"
 
 #include <memory>
+#include <optional>
 
 namespace fracas::interfaces {
 
 class DamageZoneModule : public Module {
  public:
-  // `traceInterval`: simulated time between trace snapshots [s]; 0: at the end of the run only.
+  // `traceInterval`: simulated time between trace snapshots [s], at its multiples (RecordSchedule); 0: at the end
+  // of the run only.
   DamageZoneModule(InterfaceSet interfaces, DamageParameters parameters, double traceInterval,
                    std::vector<std::pair<std::string, std::string>> derived);
   std::string name() const override;
@@ -26,6 +29,7 @@ class DamageZoneModule : public Module {
   MemoryUse memoryUse() const override { return interfaces_.memoryUse(); }
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
   void openOutput(const std::string& directory, long resumeAfterStep) override;
+  void resumeOutput(const StepState& state, long step) override;
   void writeOutput(const StepState& state, long step, bool last) override;
   std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
   const InterfaceSet& interfaces() const { return interfaces_; }
@@ -38,7 +42,12 @@ class DamageZoneModule : public Module {
   double traceInterval_;
   std::vector<std::pair<std::string, std::string>> derived_;
   std::unique_ptr<TraceWriter> traces_;
-  long traceEvery_ = 0;
+  const RecordSchedule& traceSchedule(double dt);
+  void keepTraces();  // collective: the state before a trace time, for its blend
+  void writeTraces(std::vector<double> rootValues, const RecordSchedule::Due& due, long step);
+
+  std::optional<RecordSchedule> traceSchedule_;
+  SeriesBlend traceBlend_;  // rank 0: the trace values of the step before a trace time
 };
 
 }  // namespace fracas::interfaces

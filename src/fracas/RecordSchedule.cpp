@@ -38,7 +38,9 @@ bool RecordSchedule::keepForNext(long step, double time) const {
 
 std::vector<double> SeriesBlend::blend(std::vector<double> after, double weight) {
   if (weight < 1.0 && kept_ && before_.size() == after.size())
-    for (size_t i = 0; i < after.size(); ++i) after[i] = (1.0 - weight) * before_[i] + weight * after[i];
+    // before + w (after - before): exact where the two states agree, so a quantity that did not change (a broken
+    // interface's D = 1) is not moved by round-off.
+    for (size_t i = 0; i < after.size(); ++i) after[i] = before_[i] + weight * (after[i] - before_[i]);
   kept_ = false;
   return after;
 }

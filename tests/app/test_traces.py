@@ -83,9 +83,9 @@ class TraceSeries(unittest.TestCase):
         if expected[-1] < END - 1e-9:
             expected = np.append(expected, END)
         self.assertEqual(len(times), len(expected), f"snapshot times {times}")
-        # Each snapshot is at a whole step, so within one step of its interval; the last one at the end time.
+        # Each snapshot at its time exactly (docs/output.md, record times); the last one at the end time.
         step_length = times[-1] / self.series[-1][1]
-        self.assertLessEqual(np.abs(times - expected).max(), step_length)
+        self.assertLessEqual(np.abs(times[:-1] - expected[:-1]).max(), 1e-12)
         self.assertAlmostEqual(times[-1], END, delta=step_length)
         self.assertEqual(len(self.series[0][2]["interface"]), 0, "nothing can have weakened at t = 0")
         counts = [len(d["interface"]) for _, _, d in self.series]

@@ -20,8 +20,12 @@ const RecordSchedule& FaultModule::schedule(double dt) {
 void FaultModule::writeOutput(const StepState& state, long step, bool last) {
   const RecordSchedule& when = schedule(state.dt);
   const RecordSchedule::Due due = when.due(step, state.time, last);
-  if (due.record) record(state, step, due);
+  if (due.record) record(state, step, due, last);
   if (when.keepForNext(step, state.time)) keep(state);
+}
+
+void FaultModule::flushOutput() {
+  if (recorder_) recorder_->flush();
 }
 
 void FaultModule::resumeOutput(const StepState& state, long step) {
@@ -34,7 +38,7 @@ void FaultModule::keep(const StepState& state) {
   blend_.keep(std::move(values));
 }
 
-void FaultModule::record(const StepState& state, long step, const RecordSchedule::Due& due) {
+void FaultModule::record(const StepState& state, long step, const RecordSchedule::Due& due, bool last) {
   std::vector<double> values, rupture;
   rootRecord(state, values, rupture);
   ++recordsTaken_;
@@ -44,6 +48,7 @@ void FaultModule::record(const StepState& state, long step, const RecordSchedule
   for (double& t : rupture)
     if (t > due.time) t = -1.0;
   recorder_->append(step, due.time, values, rupture);
+  if (last) recorder_->flush();
   latestRupture_ = std::move(rupture);
 }
 

@@ -23,6 +23,7 @@ class FaultModule : public Module {
   void openOutput(const std::string& directory, long resumeAfterStep) override;
   void writeOutput(const StepState& state, long step, bool last) override;
   void resumeOutput(const StepState& state, long step) override;
+  void flushOutput() override;
   std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
   SummaryNumbers summaryNumbers() const override { return {"faults", spec_.name, spec_.scales}; }
 
@@ -58,7 +59,7 @@ class FaultModule : public Module {
  private:
   const RecordSchedule& schedule(double dt);
   // The record of the state just reached, blended with the kept one when the record time lies before it.
-  void record(const StepState& state, long step, const RecordSchedule::Due& due);
+  void record(const StepState& state, long step, const RecordSchedule::Due& due, bool last);
   void keep(const StepState& state);  // collective: the state before a record time, for its blend
 
   std::unique_ptr<FaultRecorder> recorder_;

@@ -39,16 +39,30 @@ FaultRecorder::FaultRecorder(const std::string& file, const std::string& fault, 
 
 void FaultRecorder::append(long step, double time, const std::vector<double>& values,
                            const std::vector<double>& ruptureTime) {
+  steps_.push_back(static_cast<double>(step));
+  times_.push_back(time);
+  rows_.push_back(values);
+  latestRupture_ = ruptureTime;
+  flushPolicy_.recorded(rows_.size());
+  if (flushPolicy_.due(rows_.size())) flush();
+}
+
+void FaultRecorder::flush() {
+  if (rows_.empty()) return;
   SeriesGroup g(file_, group_, false);
-  const double stepValue = static_cast<double>(step);
-  g.appendRow("time", &time, 0);
-  g.appendRow("step", &stepValue, 0);
   std::vector<double> column(numNodes_);
-  for (int c = 0; c < 4; ++c) {
-    for (size_t i = 0; i < numNodes_; ++i) column[i] = values[4 * i + c];
-    g.appendRow(seriesNames[c], column.data(), numNodes_);
+  for (size_t r = 0; r < rows_.size(); ++r) {
+    g.appendRow("time", &times_[r], 0);
+    g.appendRow("step", &steps_[r], 0);
+    for (int c = 0; c < 4; ++c) {
+      for (size_t i = 0; i < numNodes_; ++i) column[i] = rows_[r][4 * i + c];
+      g.appendRow(seriesNames[c], column.data(), numNodes_);
+    }
   }
-  g.writeFixed("rupture_time", ruptureTime, numNodes_, 0, "s");
+  g.writeFixed("rupture_time", latestRupture_, numNodes_, 0, "s");
+  steps_.clear();
+  times_.clear();
+  rows_.clear();
 }
 
 }  // namespace fracas::faults

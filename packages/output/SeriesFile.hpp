@@ -2,6 +2,7 @@
 // Time series in an HDF5 file that grow by one row per record (fault series, stations): one group per series
 // owner, datasets of fixed columns and unlimited rows, each with a "unit" attribute. Rank 0 only. The file is
 // opened for each call and closed again, so a reader (ParaView, h5py) may look at it while the run goes on.
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -35,6 +36,21 @@ class SeriesGroup {
  private:
   std::string file_;
   std::int64_t fileId_ = -1, group_ = -1;  // HDF5 ids (hid_t), kept out of this header
+};
+
+// When a series kept in memory is written: every 64 records, or when its oldest waiting record is 10 s (wall
+// clock) old, so that opening the file costs little against the steps and a reader still sees a running series.
+class SeriesFlushPolicy {
+ public:
+  bool due(size_t waiting) const {
+    return waiting >= 64 || (waiting > 0 && std::chrono::steady_clock::now() - oldest_ > std::chrono::seconds(10));
+  }
+  void recorded(size_t waiting) {
+    if (waiting == 1) oldest_ = std::chrono::steady_clock::now();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point oldest_;
 };
 
 }  // namespace fracas

@@ -63,8 +63,8 @@ void StationRecorder::append(long step, double time, const std::vector<double>& 
   steps_.push_back(static_cast<double>(step));
   times_.push_back(time);
   rows_.push_back(values);
-  constexpr size_t waitingAtMost = 64;  // a file opening per station and 64 records, not per record
-  if (rows_.size() >= waitingAtMost) flush();
+  flushPolicy_.recorded(rows_.size());
+  if (flushPolicy_.due(rows_.size())) flush();
 }
 
 void StationRecorder::flush() {

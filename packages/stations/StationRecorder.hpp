@@ -6,6 +6,8 @@
 // Attributes: kind ("body" or "fault"), position (x, y [m]); a body station's element and weights; a fault
 // station's fault, along (distance from the fault's first point [m]) and offset (from the point asked for [m]).
 // Rows grow by one per record; a resumed run drops the rows after its restart step.
+#include "fracas/output/SeriesFile.hpp"
+
 #include <array>
 #include <string>
 #include <vector>
@@ -29,7 +31,8 @@ class StationRecorder {
  public:
   StationRecorder(std::string file, std::vector<StationLayout> stations, long resumeAfterStep);
   // values: each station's numValues() in turn (body: ux, uy, vx, vy, sxx, syy, sxy; fault: slip, slip rate,
-  // shear traction, normal traction). Records are kept in memory and written `flush`, or when 64 are waiting.
+  // shear traction, normal traction). Records are kept in memory and written by `flush` or when SeriesFlushPolicy
+  // says so.
   void append(long step, double time, const std::vector<double>& values);
   void flush();
 
@@ -38,6 +41,7 @@ class StationRecorder {
   std::vector<StationLayout> stations_;
   std::vector<double> steps_, times_;
   std::vector<std::vector<double>> rows_;
+  SeriesFlushPolicy flushPolicy_;
 };
 
 }  // namespace fracas::stations

@@ -63,4 +63,13 @@ void EnergyLog::append(long step, double time, const EnergyLedger& ledger, doubl
   out << "," << ledger.total() << "," << relativeBalanceError(ledger, initialTotal) << "\n";
 }
 
+EnergyLedger EnergyLog::blend(const EnergyLedger& before, const EnergyLedger& after, double weight) {
+  EnergyLedger row;
+  for (const auto& name : after.names()) {
+    const double a = before.value(name), b = after.value(name);
+    row.add(name, after.kind(name), a + weight * (b - a));
+  }
+  return row;
+}
+
 }  // namespace fracas::driver

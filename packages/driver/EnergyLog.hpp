@@ -16,6 +16,9 @@ class EnergyLog {
   // What a run is judged by: |balance error| plus the modules' quadrature residuals (which close the balance
   // but are errors all the same), over the same scale.
   static double relativeEnergyError(const EnergyLedger& ledger, double initialTotal);
+  // Every entry as before + weight (after - before): a row at a time between two steps (RecordSchedule). The two
+  // ledgers hold the same entries.
+  static EnergyLedger blend(const EnergyLedger& before, const EnergyLedger& after, double weight);
 
  private:
   std::string path_;

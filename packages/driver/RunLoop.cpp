@@ -17,6 +17,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace fracas::driver {
@@ -179,7 +180,8 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     const double dt = integrator.timeStep();
     const long total = scene.numSteps();
     const RecordSchedule snapshots(settings.output.interval, dt, total);
-    const long energyEvery = stepsPer(settings.output.energyInterval, dt, total);
+    const RecordSchedule energyRows(settings.output.energyInterval, dt, total);
+    std::optional<EnergyLedger> energyBefore;  // the step before a row's time
     const long checkpointEvery = stepsPer(settings.checkpoint.interval, dt, 0);
     constexpr long finiteCheckEvery = 100, signalCheckEvery = 20;
     // The balance is judged from this step on: a nucleation's sudden stress drop makes the first few steps'
@@ -191,6 +193,7 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     if (options.restart) {
       // The kept state of a record time inside the next step was lost with the interruption: it is this one.
       if (snapshots.keepForNext(resumeStep, integrator.time())) writer.keepForBlend();
+      if (energyRows.keepForNext(resumeStep, integrator.time())) energyBefore = integrator.energy();
       for (const auto& m : integrator.modules()) m->resumeOutput(integrator.currentState(), resumeStep);
     }
     faults::CausalityGuard causality = causalityGuard(scene);
@@ -218,10 +221,19 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
         for (const auto& m : integrator.modules()) m->writeOutput(integrator.currentState(), s, last);
       });
       causality.check(comm);
-      const bool energyRow = s % energyEvery == 0 || last;
-      if (energyRow || s % balanceCheckEvery == 0) {
+      const RecordSchedule::Due energyRow = energyRows.due(s, integrator.time(), last);
+      const bool keepEnergy = energyRows.keepForNext(s, integrator.time());
+      if (energyRow.record || keepEnergy || s % balanceCheckEvery == 0) {
         const EnergyLedger energy = integrator.energy();
-        if (energyRow) output.time([&] { energyLog.append(s, integrator.time(), energy, initialTotal); });
+        if (energyRow.record)
+          output.time([&] {
+            const bool between = energyRow.weight < 1.0 && energyBefore;
+            energyLog.append(s, energyRow.time,
+                             between ? EnergyLog::blend(*energyBefore, energy, energyRow.weight) : energy,
+                             initialTotal);
+          });
+        energyBefore.reset();
+        if (keepEnergy) energyBefore = energy;
         const double error = EnergyLog::relativeEnergyError(energy, initialTotal);
         const bool judged = s >= balanceWarmUpSteps;
         peaks.update(judged ? error : 0.0, integrator.maxSpeed());

@@ -46,7 +46,8 @@ Teuchos::ParameterList outputValidParameters() {
                     "between steps); 0 writes the first and last only.",
                     0.0);
   params::addDouble(valid, "Energy interval", 0.0, "s",
-                    "Simulated time between rows of energy.csv; 0 means End time / 200.", 0.0);
+                    "Simulated time between rows of energy.csv, written at multiples of it (blended linearly from the two "
+                    "steps around a time between steps); 0 means End time / 200.", 0.0);
   params::addString(valid, "Fields", "displacement, velocity, stress", "Comma-separated fields in the snapshots: displacement, velocity, acceleration (nodes), stress (elements), and "
                     "with a damage zone damage (per element, the mean over its sides of the interfaces' D).");
   return valid;

@@ -1,4 +1,4 @@
-"""Snapshots and fault records are written at the times asked for, not at the nearest step: an interval that is
+"""Snapshots, energy rows and fault records are written at the times asked for, not at the nearest step: an interval that is
 not a whole number of steps gives records at k * interval whose values are the linear interpolation between the
 two steps around them (checked against a run that records every step), also across a restart stopped just
 before such a record time."""
@@ -12,10 +12,19 @@ import harness
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def features(interval):
-    return harness.scene_text("features.xml").replace(
+def features(interval, energy_interval=None):
+    text = harness.scene_text("features.xml").replace(
         '<Parameter name="Interval" type="double" value="0.1"/>',
-        f'<Parameter name="Interval" type="double" value="{interval}"/>')
+        f'<Parameter name="Interval" type="double" value="{interval}"/>'
+        + (f'<Parameter name="Energy interval" type="double" value="{energy_interval}"/>' if energy_interval else ""), 1)
+    return text
+
+
+def energy_rows(path):
+    """energy.csv as (header, rows): time, step, the ledger entries, balance, relative balance error."""
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    return header, np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
 
 
 def planar_fault(fault_interval):
@@ -68,10 +77,24 @@ class OutputTimes(harness.WorkDirTest):
         self.assertFalse(np.array_equal(u, reference[step][2]["displacement"]))
         self.assertFalse(np.array_equal(u, reference[step - 1][2]["displacement"]))
 
+    def test_energy_rows_at_exact_times(self):
+        every, _, _ = self.run_scene("every", features(10.0, 1e-6))
+        asked, _, _ = self.run_scene("asked", features(10.0, 0.05))
+        header, reference = energy_rows(os.path.join(every, "results", "features", "energy.csv"))
+        _, rows = energy_rows(os.path.join(asked, "results", "features", "energy.csv"))
+        self.assertEqual(len(reference), 173)
+        np.testing.assert_allclose(rows[:-1, 0], 0.05 * np.arange(len(rows) - 1), rtol=0, atol=1e-12)
+        entries = slice(2, len(header) - 2)  # the ledger's entries; the balance error is not linear in them
+        for row in rows[1:-1]:
+            expected = interpolated(reference[:, 0], reference[:, entries], row[0])
+            scale = np.max(np.abs(reference[:, entries]), axis=0) + 1e-300
+            self.assertLess(np.max(np.abs(row[entries] - expected) / scale), 1e-12, f"t = {row[0]}")
+
     def test_restart_just_before_a_record_time_is_bitwise_identical(self):
-        # Step 28 ends at 0.0977 s, just before the record at 0.1 s: the restart must keep its state again.
-        reference, _, _ = self.run_scene("reference", features(0.1))
-        directory, path, stopped = self.run_scene("stopped", features(0.1), "--stop-after", "28", check=False)
+        # Step 28 ends at 0.0977 s, just before the snapshot and the energy row at 0.1 s: the restart must keep its
+        # state again.
+        reference, _, _ = self.run_scene("reference", features(0.1, 0.01))
+        directory, path, stopped = self.run_scene("stopped", features(0.1, 0.01), "--stop-after", "28", check=False)
         self.assertEqual(stopped.returncode, 130, stopped.stdout + stopped.stderr)
         harness.run_fracas(["--restart", path], cwd=directory, check=True)
         a = harness.snapshots(os.path.join(reference, "results", "features", "fields.h5"))
@@ -80,6 +103,9 @@ class OutputTimes(harness.WorkDirTest):
         for (_, _, fa), (_, _, fb) in zip(a, b):
             for name in fa:
                 self.assertTrue(np.array_equal(fa[name], fb[name]), name)
+        with open(os.path.join(reference, "results", "features", "energy.csv")) as f, \
+                open(os.path.join(directory, "results", "features", "energy.csv")) as g:
+            self.assertEqual(f.read(), g.read())
 
     def test_fault_records_at_exact_times(self):
         every, _, _ = self.run_scene("every", planar_fault(1e-9))

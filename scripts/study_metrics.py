@@ -1,17 +1,22 @@
-"""The metrics a study (scripts/study.py) extracts from each case's results; docs/studies.md defines them.
+"""The metrics a study (scripts/study.py) extracts from each case's results; docs/studies.md defines each one
+(what it reads, the formula, the unit), and tests/app/test_study_metrics.py tests each on synthetic results.
 
-    rupture time at N R0   mean of the rupture times at +N R0 and -N R0 from the hypocentre (s), interpolated
-                           between fault points (rupture_analysis.rupture_time_at)
-    front transition       where the rupture front first runs faster than c_s over 1 km, mean of the two sides,
-                           in R0 (transition_measures.front_transition); None where it never does
-    handover               where the peak slip rate moves to the leading supershear front, mean of the two sides,
-                           in R0 (transition_measures.peak_rate_handover); None where it does not
-    weakened per km        damage-zone interfaces that weakened (D > 0) per km of fault (traces.h5)
-    broken per km          the same for the broken ones (D = 1 at both ends)
-    zone width             the 90th percentile of the distance from the fault lines of the weakened interfaces'
-                           midpoints (m): how far from the fault the damage reaches
-    tensile share          the share of the weakened interfaces whose damage last grew mostly in opening (D^T > 0.5)
+    rupture time at [+-]N R0     rupture time at N R0 along the fault from the hypocentre (s): the + side, the -
+                                 side, or without a sign the mean of the two
+    delay at [+-]N R0            the same rupture time minus the reference run's (s; the study's Reference)
+    front transition, handover   the two supershear transition measures, mean of the two sides (R0)
+    weakened per km, broken per km, zone width, tensile share
+                                 counts of the damage zone's traces per km of fault, their 90th percentile
+                                 distance from the fault (m), the share of tensile ones
+    zone width profile [in R0], mean zone width [in R0]
+                                 the 90th percentile distance in windows of 2 R0 along the fault (m or R0)
+    extensional share            the share of the weakened traces on the extensional side of the fronts
+    off-fault friction / fault friction, off-fault cohesion / fault friction
+                                 energy ratios from the last row of energy.csv
+    arrest along bend [in R0], passes bend
+                                 how far past a kink's bend the rupture went (m or R0), and whether to the end
 """
+import csv
 import os
 import re
 import subprocess
@@ -27,16 +32,29 @@ class MetricError(Exception):
     pass
 
 
+FIXED = ("front transition", "handover", "weakened per km", "broken per km", "zone width", "tensile share",
+         "zone width profile", "zone width profile in R0", "mean zone width", "mean zone width in R0",
+         "extensional share", "off-fault friction / fault friction", "off-fault cohesion / fault friction",
+         "arrest along bend", "arrest along bend in R0", "passes bend")
+WINDOW_R0 = 2.0  # the zone width profile's window along the fault, in R0
+
+
 def parse(metric):
-    """(kind, argument) of a metric's name; MetricError for an unknown one."""
-    m = re.fullmatch(r"rupture time at ([0-9.]+) R0", metric)
+    """(kind, argument) of a metric's name; MetricError for an unknown one.  `rupture time at -5 R0` gives
+    ("rupture time", (5.0, -1)); without a sign the side is None (the mean of the two)."""
+    m = re.fullmatch(r"(rupture time|delay) at ([+-]?)([0-9.]+) R0", metric)
     if m:
-        return "rupture time", float(m.group(1))
-    if metric in ("front transition", "handover", "weakened per km", "broken per km", "zone width",
-                  "tensile share"):
+        side = {"+": +1, "-": -1, "": None}[m.group(2)]
+        return m.group(1), (float(m.group(3)), side)
+    if metric in FIXED:
         return metric, None
-    raise MetricError(f"unknown metric '{metric}' (known: rupture time at N R0, front transition, handover, "
-                      "weakened per km, broken per km, zone width, tensile share)")
+    raise MetricError(f"unknown metric '{metric}' (known: rupture time at [+-]N R0, delay at [+-]N R0, "
+                      + ", ".join(FIXED) + ")")
+
+
+def needs_reference(metric):
+    """Whether the metric compares the case with its reference run (the study's Reference)."""
+    return parse(metric)[0] == "delay"
 
 
 def results_directory(case_directory):
@@ -64,8 +82,32 @@ def _mean(values):
     return float(np.mean(values)) if values else None
 
 
-def rupture_time(fault, distance):
-    return _mean(ra.rupture_time_at(fault, distance))
+def _finite(value):
+    return float(value) if value is not None and np.isfinite(value) else None
+
+
+# --- rupture arrival -------------------------------------------------------------------------------------------
+
+def rupture_time_s(fault, distance_m, side=None):
+    """Rupture time (s) at `distance_m` along the fault from the hypocentre, interpolated between fault points:
+    on the + side (side = +1), the - side (-1), or the mean of the sides that reached it (None); None where the
+    rupture did not get there."""
+    plus, minus = ra.rupture_time_at(fault, distance_m)
+    if side is None:
+        return _mean([plus, minus])
+    return _finite(plus if side > 0 else minus)
+
+
+def delay_s(fault, reference, distance_m, side=None):
+    """Rupture time of the case minus that of the reference run (s) at `distance_m` from each run's own
+    hypocentre: on one side, or without a side the mean of the sides that both runs reached.  Positive: the
+    case's front arrives later.  None where either run did not get there."""
+    sides = (side,) if side is not None else (+1, -1)
+    delays = []
+    for s in sides:
+        t_case, t_reference = rupture_time_s(fault, distance_m, s), rupture_time_s(reference, distance_m, s)
+        delays.append(t_case - t_reference if t_case is not None and t_reference is not None else None)
+    return _mean(delays)
 
 
 def transitions(fault, R0, c_s=ra.C_S):
@@ -91,9 +133,35 @@ def transitions(fault, R0, c_s=ra.C_S):
     return _mean(fronts), _mean(handovers)
 
 
+# --- the fault line and the traces -----------------------------------------------------------------------------
+
+def _fault_groups(results):
+    with h5py.File(ra.faults_file(results), "r") as f:
+        return sorted(k for k in f if isinstance(f[k], h5py.Group))
+
+
+def single_fault(results, metric):
+    """The only fault of faults.h5 (rupture_analysis.Fault); MetricError naming the faults where there are more,
+    since the metric measures along one fault line."""
+    names = _fault_groups(results)
+    if len(names) != 1:
+        raise MetricError(f"metric '{metric}' measures along one fault, and {ra.faults_file(results)} holds "
+                          f"{len(names)}: {names}")
+    return ra.load_fault(results, names[0])
+
+
+def traces_file(results, metric):
+    """traces.h5 of the run; MetricError where the run has none (a scene without a damage zone)."""
+    path = os.path.join(results, "traces.h5")
+    if not os.path.isfile(path):
+        raise MetricError(f"metric '{metric}' needs the damage zone's traces, and {results} has no traces.h5 "
+                          "(a scene without a Damage Zone)")
+    return path
+
+
 def traces_per_km(results, which):
     """Interfaces of traces.h5 that weakened (or broke) per km of the fault lines in faults.h5."""
-    with h5py.File(os.path.join(results, "traces.h5"), "r") as f:
+    with h5py.File(traces_file(results, f"{which} per km"), "r") as f:
         times = np.array(f["weakening_time" if which == "weakened" else "break_time"])
     length = 0.0
     with h5py.File(ra.faults_file(results), "r") as f:
@@ -126,9 +194,26 @@ def distance_to_segments(points, starts, ends):
     return np.min(np.hypot(points[:, None, 0] - nearest[:, :, 0], points[:, None, 1] - nearest[:, :, 1]), axis=1)
 
 
-def weakened_traces(results):
+def project_on_fault(points, fault):
+    """For each point (N, 2): (distance to the fault polyline (m), the along-fault coordinate s of its nearest
+    point (m), the side: +1 left of the fault walked towards increasing s, -1 right of it)."""
+    nodes = np.column_stack([fault.x, fault.y])
+    a, d = nodes[:-1], np.diff(nodes, axis=0)
+    length2 = np.maximum(np.sum(d * d, axis=1), 1e-300)
+    rel = points[:, None, :] - a[None, :, :]
+    f = np.clip(np.sum(rel * d[None, :, :], axis=2) / length2[None, :], 0.0, 1.0)
+    gap = rel - f[:, :, None] * d[None, :, :]
+    distance = np.hypot(gap[:, :, 0], gap[:, :, 1])
+    j = np.argmin(distance, axis=1)
+    rows = np.arange(len(points))
+    s = fault.s[j] + f[rows, j] * (fault.s[j + 1] - fault.s[j])
+    cross = d[j, 0] * rel[rows, j, 1] - d[j, 1] * rel[rows, j, 0]
+    return distance[rows, j], s, np.where(cross >= 0.0, 1.0, -1.0)
+
+
+def weakened_traces(results, metric="weakened traces"):
     """Midpoints (N, 2) and damage types (N) of the interfaces in traces.h5 that weakened."""
-    with h5py.File(os.path.join(results, "traces.h5"), "r") as f:
+    with h5py.File(traces_file(results, metric), "r") as f:
         points = np.array(f["points"]).reshape(-1, 2, 2)
         weakened = np.array(f["weakening_time"]).ravel() >= 0.0
         kind = np.array(f["damage_type"]).ravel()
@@ -136,21 +221,146 @@ def weakened_traces(results):
 
 
 def zone_width(results):
-    middle, _ = weakened_traces(results)
+    """The 90th percentile (numpy's linear interpolation) of the distance from the fault lines of the weakened
+    interfaces' midpoints (m); None without weakened interfaces."""
+    middle, _ = weakened_traces(results, "zone width")
     if not len(middle):
         return None
     return float(np.percentile(distance_to_segments(middle, *_fault_segments(results)), 90))
 
 
 def tensile_share(results):
-    _, kind = weakened_traces(results)
+    """The share of the weakened interfaces whose damage last grew mostly in opening (D^T > 0.5)."""
+    _, kind = weakened_traces(results, "tensile share")
     return float(np.mean(kind > 0.5)) if len(kind) else None
 
 
-def evaluate(metric, results, R0):
+def hypocentre_m(fault):
+    """Along-fault coordinate of the hypocentre (rupture_analysis.hypocentre); MetricError where nothing
+    ruptured."""
+    hypo = ra.hypocentre(fault.s, fault.rupture_time)
+    if not np.isfinite(hypo):
+        raise MetricError(f"fault '{fault.name}' never ruptured: no hypocentre to measure from")
+    return hypo
+
+
+def zone_width_profile_m(results, R0, metric="zone width profile"):
+    """The damage zone's width along the fault: the weakened interfaces' midpoints are binned by the along-fault
+    distance r = s - s_hypocentre of their nearest fault point into windows [2k R0, 2(k+1) R0); per window the
+    90th percentile of their distance to the fault (m).  A list of [window centre (R0), width (m)] from the
+    first to the last window holding a weakened interface, the width None in an empty window between them."""
+    fault = single_fault(results, metric)
+    middle, _ = weakened_traces(results, metric)
+    if not len(middle):
+        return []
+    distance, s, _ = project_on_fault(middle, fault)
+    r = s - hypocentre_m(fault)
+    window = np.floor(r / (WINDOW_R0 * R0)).astype(int)
+    profile = []
+    for k in range(window.min(), window.max() + 1):
+        inside = distance[window == k]
+        profile.append([(k + 0.5) * WINDOW_R0, float(np.percentile(inside, 90)) if len(inside) else None])
+    return profile
+
+
+def mean_zone_width_m(profile):
+    """The mean of a zone width profile's widths over its non-empty windows (the unit of the profile)."""
+    return _mean([width for _, width in profile])
+
+
+def extensional_share(results):
+    """The share of the weakened interfaces on the extensional side of the front that passed them.  A front
+    runs from the hypocentre each way along the fault; with right-lateral slip (the left side of the fault,
+    walked towards increasing s, moving towards +s: positive slip in faults.h5) the extensional side is the
+    right one (y < 0 on a fault along +x) ahead of the front to +s and the left one ahead of the front to -s:
+    r side < 0, with r = s - s_hypocentre of the nearest fault point.  Left-lateral slip swaps them.  The sense
+    is the sign of the sum of the final slip over the fault's nodes.  None without weakened interfaces."""
+    fault = single_fault(results, "extensional share")
+    middle, _ = weakened_traces(results, "extensional share")
+    if not len(middle):
+        return None
+    if fault.slip is None or not len(fault.slip):
+        raise MetricError(f"{ra.faults_file(results)} records no slip, so the slip sense is unknown")
+    sense = np.sign(np.sum(np.asarray(fault.slip)[-1]))
+    if sense == 0:
+        raise MetricError(f"{ra.faults_file(results)}: the fault has not slipped, so the slip sense is unknown")
+    _, s, side = project_on_fault(middle, fault)
+    r = s - hypocentre_m(fault)
+    return float(np.mean(sense * r * side < 0.0))
+
+
+# --- energy ------------------------------------------------------------------------------------------------------
+
+def final_energies(results):
+    """The last row of energy.csv as {column: value} (J/m)."""
+    path = os.path.join(results, "energy.csv")
+    if not os.path.isfile(path):
+        raise MetricError(f"{results} has no energy.csv")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise MetricError(f"{path} has no rows")
+    return {k.strip(): float(v) for k, v in rows[-1].items()}
+
+
+def off_fault_fraction(results, which):
+    """Energy dissipated off the fault as a fraction of the fault's friction, at the end of the run (energy.csv's
+    last row): `off-fault friction` / `fault friction` (which = "friction"), or (`off-fault cohesion tensile` +
+    `off-fault cohesion shear`) / `fault friction` (which = "cohesion").  None where the fault did no friction
+    work."""
+    e = final_energies(results)
+    columns = ["fault friction"] + (["off-fault friction"] if which == "friction" else
+                                    ["off-fault cohesion tensile", "off-fault cohesion shear"])
+    missing = [c for c in columns if c not in e]
+    if missing:
+        raise MetricError(f"{os.path.join(results, 'energy.csv')} has no column {missing}")
+    if e["fault friction"] <= 0.0:
+        return None
+    return sum(e[c] for c in columns[1:]) / e["fault friction"]
+
+
+# --- the kink ----------------------------------------------------------------------------------------------------
+
+def bend_node(fault, min_turn_degrees=1.0):
+    """Index of the fault's bend: the inner node where the polyline turns most; MetricError on a straight fault
+    (no turn above `min_turn_degrees`)."""
+    d = np.diff(np.column_stack([fault.x, fault.y]), axis=0)
+    heading = np.arctan2(d[:, 1], d[:, 0])
+    turn = np.abs((np.diff(heading) + np.pi) % (2 * np.pi) - np.pi)
+    if not len(turn) or np.degrees(turn.max()) < min_turn_degrees:
+        raise MetricError(f"fault '{fault.name}' has no bend (no turn above {min_turn_degrees} degrees): "
+                          "'arrest along bend' is for a kink")
+    return int(np.argmax(turn)) + 1
+
+
+def arrest_along_bend(results):
+    """(arrest distance (m), passes): walking from the bend node away from the hypocentre, the along-fault
+    distance from the bend to the last node before the first that never ruptured (rupture_time < 0); 0 where
+    the bend node itself never ruptured.  `passes` is whether every node up to the fault's end ruptured."""
+    fault = single_fault(results, "arrest along bend")
+    k = bend_node(fault)
+    hypo = hypocentre_m(fault)
+    order = np.arange(k, len(fault.s)) if hypo <= fault.s[k] else np.arange(k, -1, -1)
+    ruptured = fault.rupture_time[order] >= 0.0
+    count = len(order) if ruptured.all() else int(np.argmin(ruptured))  # nodes before the first unruptured
+    if count == 0:
+        return 0.0, False
+    return float(abs(fault.s[order[count - 1]] - fault.s[k])), bool(count == len(order))
+
+
+# --- dispatch ----------------------------------------------------------------------------------------------------
+
+def evaluate(metric, results, R0, reference=None):
+    """The value of `metric` for the run in `results` (R0 in m; `reference`: the reference run's results, for
+    the delays)."""
     kind, argument = parse(metric)
     if kind == "rupture time":
-        return rupture_time(ra.load_fault(results), argument * R0)
+        return rupture_time_s(ra.load_fault(results), argument[0] * R0, argument[1])
+    if kind == "delay":
+        if reference is None:
+            raise MetricError(f"metric '{metric}' needs a reference run: give the study a Reference "
+                              "(docs/studies.md)")
+        return delay_s(ra.load_fault(results), ra.load_fault(reference), argument[0] * R0, argument[1])
     if kind in ("front transition", "handover"):
         front, handover = transitions(ra.load_fault(results), R0)
         return front if kind == "front transition" else handover
@@ -158,4 +368,16 @@ def evaluate(metric, results, R0):
         return zone_width(results)
     if kind == "tensile share":
         return tensile_share(results)
+    if kind.startswith("zone width profile") or kind.startswith("mean zone width"):
+        profile = zone_width_profile_m(results, R0, metric)
+        if kind.endswith("in R0"):
+            profile = [[c, w / R0 if w is not None else None] for c, w in profile]
+        return profile if kind.startswith("zone width profile") else mean_zone_width_m(profile)
+    if kind == "extensional share":
+        return extensional_share(results)
+    if kind.startswith("off-fault"):
+        return off_fault_fraction(results, kind.split()[1])
+    if kind in ("arrest along bend", "arrest along bend in R0", "passes bend"):
+        distance, passes = arrest_along_bend(results)
+        return passes if kind == "passes bend" else distance / R0 if kind.endswith("in R0") else distance
     return traces_per_km(results, kind.split()[0])

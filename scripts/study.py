@@ -17,6 +17,10 @@ A study file is Teuchos XML like a scene (docs/studies.md has the reference):
       </ParameterList>
       <Parameter name="Metrics" type="string" value="rupture time at 5 R0, front transition, handover"/>
       <Parameter name="R0" type="double" value="1194"/>   (m, for the metrics in R0; default: from fracas --check)
+      <ParameterList name="Reference">         (optional, for the delays: each case's scene, changed so)
+        <Parameter name="Remove" type="Array(string)" value="{Damage Zone}"/>   (sublists or parameters)
+        <ParameterList name="Set"/>           (optional: changes like the study's Set)
+      </ParameterList>
       <ParameterList name="Run">
         <Parameter name="Parallel cases" type="int" value="2"/>   (how many run at once here)
         <Parameter name="Ranks" type="int" value="1"/>            (per case, through mpirun)
@@ -36,13 +40,20 @@ Usage:
 Each case lives in <Directory>/<Name>/case_K/: its scene.xml, its results, and case.json (the swept values,
 the commit, the wall time of the process and of the time loop, steps, throughput, exit code and metrics). A case
 is finished when case.json says so for the same scene text; a changed study reruns only the cases it changed.
+A case's reference run (the study's Reference) lives in <Directory>/<Name>/reference_<hash>/, one per distinct
+reference scene, so cases whose references are the same scene share one run.  When the study sweeps
+Mesh->Realization, table_by_group.csv/json give per group of cases that differ only in the realization the mean
+and standard deviation of each numeric column.
 """
 import argparse
 import concurrent.futures
+import csv
 import datetime
+import fcntl
 import hashlib
 import itertools
 import json
+import math
 import os
 import subprocess
 import sys
@@ -52,6 +63,7 @@ import xml.etree.ElementTree as ET
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import study_metrics  # noqa: E402
 
+REALIZATION = "Mesh->Realization"
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FRACAS = os.path.join(REPO, "build", "app", "fracas")
 
@@ -82,7 +94,8 @@ def _value(parent, name, default=None):
         return text.lower() == "true"
     if kind.startswith("Array"):
         items = [x.strip() for x in text.strip().strip("{}").split(",") if x.strip()]
-        return [float(x) for x in items] if kind == "Array(double)" else items
+        convert = {"Array(double)": float, "Array(int)": int}.get(kind, str)
+        return [convert(x) for x in items]
     return text
 
 
@@ -109,6 +122,32 @@ def set_parameter(scene_root, path, value, kind=None):
     p.set("value", text)
 
 
+def remove_parameter(scene_root, path):
+    """Removes the sublist or parameter `A->B->name` from a scene tree; StudyError where there is none."""
+    *lists, name = [part.strip() for part in path.split("->")]
+    node = scene_root
+    for sub in lists:
+        node = _child(node, "ParameterList", sub)
+        if node is None:
+            raise StudyError(f"the Reference removes '{path}', which the scene does not have")
+    target = _child(node, "ParameterList", name)
+    target = target if target is not None else _child(node, "Parameter", name)
+    if target is None:
+        raise StudyError(f"the Reference removes '{path}', which the scene does not have")
+    node.remove(target)
+
+
+def _set_list(parent, name):
+    """The (path, value, type) entries of the sublist `name` of `parent` (a study's Set)."""
+    entries = _child(parent, "ParameterList", name)
+    return [(p.get("name"), _value(entries, p.get("name")), p.get("type"))
+            for p in (entries.findall("Parameter") if entries is not None else [])]
+
+
+def _same_path(a, b):
+    return [x.strip() for x in a.split("->")] == [x.strip() for x in b.split("->")]
+
+
 class Study:
     def __init__(self, path):
         self.path = os.path.abspath(path)
@@ -127,14 +166,22 @@ class Study:
             kind = _child(sweep, "Parameter", "Values").get("type")
             self.sweeps.append((sweep.get("name"), _value(sweep, "Path"), values,
                                 {"Array(double)": "double", "Array(int)": "int"}.get(kind, "string")))
-        fixed = _child(root, "ParameterList", "Set")
-        self.fixed = [(p.get("name"), _value(fixed, p.get("name")), p.get("type"))
-                      for p in (fixed.findall("Parameter") if fixed is not None else [])]
+        self.fixed = _set_list(root, "Set")
         metrics = _value(root, "Metrics", "")
         self.metrics = [m.strip() for m in metrics.split(",") if m.strip()]
         for m in self.metrics:
             study_metrics.parse(m)  # refuses an unknown metric now, not after the runs
         self.R0 = _value(root, "R0", 0.0) or None
+        reference = _child(root, "ParameterList", "Reference")
+        self.reference = None
+        if reference is not None:
+            remove = _value(reference, "Remove", [])
+            self.reference = {"remove": [remove] if isinstance(remove, str) else remove,
+                              "set": _set_list(reference, "Set")}
+        needing = [m for m in self.metrics if study_metrics.needs_reference(m)]
+        if needing and self.reference is None:
+            raise StudyError(f"metric '{needing[0]}' compares each case with a reference run: give the study a "
+                             "Reference (docs/studies.md)")
         run = _child(root, "ParameterList", "Run")
         run = run if run is not None else ET.Element("ParameterList")
         self.parallel = _value(run, "Parallel cases", 1)
@@ -147,20 +194,43 @@ class Study:
         names = [s[0] for s in self.sweeps]
         return [dict(zip(names, combo)) for combo in itertools.product(*[s[2] for s in self.sweeps])]
 
-    def scene_text(self, case):
+    def scene_text(self, case, reference=False):
+        """The case's scene; with `reference`, the scene of its reference run (the Reference's removals and
+        Set applied after the sweeps)."""
         tree = ET.parse(self.base)
         root = tree.getroot()
         for path, value, kind in self.fixed:
             set_parameter(root, path, value, kind)
         for name, path, _, kind in self.sweeps:
             set_parameter(root, path, case[name], kind)
+        if reference:
+            for path in self.reference["remove"]:
+                remove_parameter(root, path)
+            for path, value, kind in self.reference["set"]:
+                set_parameter(root, path, value, kind)
         # Every case's results in its own folder (study_metrics.results_directory), and quiet.
         set_parameter(root, "Output->Directory", "output", "string")
         set_parameter(root, "Run->Quiet", True, "bool")
         return ET.tostring(root, encoding="unicode")
 
+    def needs_reference(self):
+        return any(study_metrics.needs_reference(m) for m in self.metrics)
+
+    def reference_sha256(self, case):
+        """The SHA-256 of the case's reference scene, or None where the study needs no reference run."""
+        if not self.needs_reference():
+            return None
+        return hashlib.sha256(self.scene_text(case, reference=True).encode()).hexdigest()
+
     def case_directory(self, k):
         return os.path.join(self.directory, f"case_{k}")
+
+    def reference_directory(self, case):
+        return os.path.join(self.directory, f"reference_{self.reference_sha256(case)[:12]}")
+
+    def realization_sweeps(self):
+        """Names of the sweeps of Mesh->Realization."""
+        return [name for name, path, _, _ in self.sweeps if _same_path(path, REALIZATION)]
 
 
 def commit():
@@ -183,17 +253,15 @@ def finished(study, k):
     record = read_record(study.case_directory(k))
     text = study.scene_text(study.cases()[k])
     return record is not None and record.get("status") == "finished" and \
-        record.get("scene_sha256") == hashlib.sha256(text.encode()).hexdigest()
+        record.get("scene_sha256") == hashlib.sha256(text.encode()).hexdigest() and \
+        record.get("reference_sha256") == study.reference_sha256(study.cases()[k])
 
 
-def run_case(study, k, fracas):
-    """Runs case k (whatever its state) and writes its case.json; returns the record."""
-    case = study.cases()[k]
-    directory = study.case_directory(k)
+def run_scene(study, directory, text, fracas):
+    """Writes `text` to directory/scene.xml and runs it there (fracas.log: its output); returns (the completed
+    process, its wall time in s)."""
     os.makedirs(directory, exist_ok=True)
-    text = study.scene_text(case)
-    scene = os.path.join(directory, "scene.xml")
-    with open(scene, "w") as f:
+    with open(os.path.join(directory, "scene.xml"), "w") as f:
         f.write(text)
     command = [fracas, "--quiet", f"--kokkos-threads={study.threads}", "scene.xml"]
     if study.ranks > 1:
@@ -204,10 +272,64 @@ def run_case(study, k, fracas):
     wall = time.time() - start
     with open(os.path.join(directory, "fracas.log"), "w") as f:
         f.write(run.stdout + run.stderr)
+    return run, wall
+
+
+def _last_error(run):
+    return (run.stderr.strip().splitlines() or ["(no message)"])[-1]
+
+
+def run_reference(study, case, fracas):
+    """The results folder of the case's reference run, run first if it has not finished for the same scene (a
+    lock file keeps two cases that share it from running it twice); StudyError if the run fails."""
+    directory = study.reference_directory(case)
+    text = study.scene_text(case, reference=True)
+    sha = hashlib.sha256(text.encode()).hexdigest()
+    os.makedirs(directory, exist_ok=True)
+    with open(os.path.join(directory, "lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            with open(os.path.join(directory, "reference.json")) as f:
+                record = json.load(f)
+        except (OSError, ValueError):
+            record = {}
+        if record.get("status") != "finished" or record.get("scene_sha256") != sha:
+            run, wall = run_scene(study, directory, text, fracas)
+            record = {"scene_sha256": sha, "exit": run.returncode, "process_wall_s": wall, "commit": commit(),
+                      "status": "finished" if run.returncode == 0 else "failed"}
+            if run.returncode != 0:
+                record["error"] = _last_error(run)
+            with open(os.path.join(directory, "reference.json"), "w") as f:
+                json.dump(record, f, indent=1)
+    if record["status"] != "finished":
+        raise StudyError(f"the reference run {directory} failed ({record.get('error')})")
+    return study_metrics.results_directory(directory)
+
+
+def run_case(study, k, fracas):
+    """Runs case k (whatever its state; its reference run first, where a metric needs one) and writes its
+    case.json; returns the record."""
+    case = study.cases()[k]
+    directory = study.case_directory(k)
+    os.makedirs(directory, exist_ok=True)
+    text = study.scene_text(case)
+    scene = os.path.join(directory, "scene.xml")
     record = {"case": k, "values": case, "commit": commit(), "ranks": study.ranks, "threads": study.threads,
-              "scene_sha256": hashlib.sha256(text.encode()).hexdigest(), "exit": run.returncode,
-              "process_wall_s": wall, "date": datetime.datetime.now().isoformat(timespec="seconds"),
-              "status": "finished" if run.returncode == 0 else "failed"}
+              "scene_sha256": hashlib.sha256(text.encode()).hexdigest(),
+              "reference_sha256": study.reference_sha256(case),
+              "date": datetime.datetime.now().isoformat(timespec="seconds")}
+    reference = None
+    if study.needs_reference():
+        try:
+            reference = run_reference(study, case, fracas)
+            record["reference"] = os.path.basename(os.path.dirname(reference))
+        except (StudyError, study_metrics.MetricError) as e:
+            record.update(status="failed", exit=None, error=str(e))
+            with open(os.path.join(directory, "case.json"), "w") as f:
+                json.dump(record, f, indent=1)
+            return record
+    run, wall = run_scene(study, directory, text, fracas)
+    record.update(exit=run.returncode, process_wall_s=wall, status="finished" if run.returncode == 0 else "failed")
     if run.returncode == 0:
         results = study_metrics.results_directory(directory)
         with open(os.path.join(results, "summary.json")) as f:
@@ -216,9 +338,9 @@ def run_case(study, k, fracas):
                       updates_per_s=summary["element_updates_per_s"],
                       balance_error=summary["energy_balance_relative_error"])
         R0 = study.R0 or study_metrics.process_zone(fracas, scene, results)
-        record["metrics"] = {m: study_metrics.evaluate(m, results, R0) for m in study.metrics}
+        record["metrics"] = {m: study_metrics.evaluate(m, results, R0, reference) for m in study.metrics}
     else:
-        record["error"] = (run.stderr.strip().splitlines() or ["(no message)"])[-1]
+        record["error"] = _last_error(run)
     with open(os.path.join(directory, "case.json"), "w") as f:
         json.dump(record, f, indent=1)
     return record
@@ -237,15 +359,70 @@ def table(study):
                                                     if c not in study.metrics}}
         row.update({m: (r.get("metrics") or {}).get(m) for m in study.metrics})
         rows.append(row)
-    os.makedirs(study.directory, exist_ok=True)
-    with open(os.path.join(study.directory, "table.json"), "w") as f:
-        json.dump(rows, f, indent=1)
-    with open(os.path.join(study.directory, "table.csv"), "w") as f:
-        f.write(",".join(columns) + "\n")
-        for row in rows:
-            f.write(",".join("" if row.get(c) is None else str(row.get(c)) for c in columns) + "\n")
+    write_table(study.directory, "table", columns, rows)
+    if study.realization_sweeps():
+        groups, group_columns = realization_groups(study, rows, columns)
+        write_table(study.directory, "table_by_group", group_columns, groups)
     plot(study, rows)
     return rows
+
+
+def _cell(value):
+    """A table cell: empty for None, JSON for a list (a profile), the value otherwise."""
+    if value is None:
+        return ""
+    return json.dumps(value) if isinstance(value, (list, dict)) else str(value)
+
+
+def write_table(directory, name, columns, rows):
+    """<name>.json (the rows) and <name>.csv (the columns, quoted where a cell holds a comma)."""
+    os.makedirs(directory, exist_ok=True)
+    with open(os.path.join(directory, f"{name}.json"), "w") as f:
+        json.dump(rows, f, indent=1)
+    with open(os.path.join(directory, f"{name}.csv"), "w", newline="") as f:
+        writer = csv.writer(f, lineterminator="\n")
+        writer.writerow(columns)
+        for row in rows:
+            writer.writerow([_cell(row.get(c)) for c in columns])
+
+
+NUMERIC = ["steps", "loop_wall_s", "process_wall_s", "updates_per_s", "balance_error"]
+
+
+def mean_and_spread(values):
+    """(mean, standard deviation with ddof = 1, n) of the finite numbers among `values` (True/False count as
+    1/0; lists and None are left out); the deviation is None with fewer than two, the mean with none."""
+    numbers = [float(v) for v in values if isinstance(v, (int, float)) and math.isfinite(v)]
+    n = len(numbers)
+    mean = sum(numbers) / n if n else None
+    std = math.sqrt(sum((v - mean) ** 2 for v in numbers) / (n - 1)) if n > 1 else None
+    return mean, std, n
+
+
+def realization_groups(study, rows, columns):
+    """Rows of table_by_group: one per group of cases with the same values of every sweep but the
+    realization's, in the order of their first case: those values, the cases, the finished cases' realizations,
+    and for each numeric column C and metric of the table, `C mean`, `C std` and `C n` over the finished
+    cases."""
+    realization = study.realization_sweeps()
+    others = [name for name, _, _, _ in study.sweeps if name not in realization]
+    quantities = NUMERIC + study.metrics
+    groups = {}
+    for row in rows:
+        groups.setdefault(tuple(json.dumps(row.get(name)) for name in others), []).append(row)
+    out = []
+    for number, members in enumerate(groups.values()):
+        done = [r for r in members if r["status"] == "finished"]
+        entry = {"group": number, **{name: members[0].get(name) for name in others},
+                 "cases": [r["case"] for r in members], "finished": len(done),
+                 "realizations": [[r.get(name) for name in realization] if len(realization) > 1
+                                  else r.get(realization[0]) for r in done]}
+        for q in quantities:
+            entry[f"{q} mean"], entry[f"{q} std"], entry[f"{q} n"] = mean_and_spread([r.get(q) for r in done])
+        out.append(entry)
+    group_columns = ["group"] + others + ["cases", "finished", "realizations"] + \
+        [f"{q} {what}" for q in quantities for what in ("mean", "std", "n")]
+    return out, group_columns
 
 
 def plot(study, rows):

@@ -47,3 +47,6 @@ if(Kokkos_DEVICES MATCHES "OPENMP")
 endif()
 # The parametric-study driver (scripts/study.py): its metrics on synthetic results, and a two-case study.
 set_tests_properties(app_study PROPERTIES LABELS "app;studies")
+# The study metrics and the study table's groups on synthetic results with known answers (no fracas run).
+add_test(NAME study_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_study_metrics.py)
+set_tests_properties(study_metrics PROPERTIES LABELS "unit;studies")

@@ -1,0 +1,385 @@
+#!/usr/bin/env python3
+"""Unit tests of the study metrics (scripts/study_metrics.py) and of the study table's reference runs and
+realization groups (scripts/study.py) on synthetic results with known answers (no fracas needed).
+Run: /usr/bin/python3 tests/app/test_study_metrics.py"""
+import csv
+import json
+import math
+import os
+import sys
+import tempfile
+import unittest
+
+import h5py
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.join(HERE, "..", "..")
+sys.path.insert(0, os.path.join(REPO, "scripts"))
+import study  # noqa: E402
+import study_metrics as sm  # noqa: E402
+
+ENERGY_COLUMNS = ["time", "step", "kinetic", "strain", "stiffness damping", "boundary load work",
+                  "absorbed at boundaries", "off-fault cohesion tensile", "off-fault cohesion shear",
+                  "off-fault friction", "off-fault quadrature residual", "interface springs", "fault friction",
+                  "fault quadrature residual", "fault penalty springs", "balance", "relative balance error"]
+
+
+def polyline(points, ds=100.0):
+    """Nodes every `ds` along the polyline through `points` (each corner a node): (x, y, along) rows."""
+    rows, s0 = [], 0.0
+    for a, b in zip(points[:-1], points[1:]):
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        length = float(np.hypot(*(b - a)))
+        n = int(round(length / ds))
+        for k in range(n):
+            rows.append([*(a + (b - a) * k / n), s0 + length * k / n])
+        s0 += length
+    rows.append([*np.asarray(points[-1], float), s0])
+    return np.array(rows)
+
+
+def write_fault(directory, nodes, rupture_time, final_slip=1.0, name="fault", mode="w"):
+    """faults.h5 with one fault group: `nodes` (x, y, along), `rupture_time` (N, -1 where never) and a slip that
+    grows linearly in time to `final_slip` at every node."""
+    os.makedirs(directory, exist_ok=True)
+    time = np.arange(0.0, 10.0, 0.01)
+    with h5py.File(os.path.join(directory, "faults.h5"), mode) as f:
+        g = f.create_group(name)
+        g["nodes"] = nodes
+        g["time"] = time
+        g["step"] = np.arange(len(time))
+        g["rupture_time"] = np.asarray(rupture_time, float)
+        g["slip"] = np.outer(time / time[-1], np.full(len(nodes), final_slip))
+        g.attrs["rupture_threshold"] = 1e-3
+
+
+def straight_fault(directory, x_min, x_max, arrival, final_slip=1.0, reverse=False):
+    """A fault along x (walked towards -x with `reverse`) whose rupture time at x is arrival(x) (< 0: never)."""
+    nodes = polyline([(x_min, 0.0), (x_max, 0.0)] if not reverse else [(x_max, 0.0), (x_min, 0.0)])
+    write_fault(directory, nodes, [arrival(x) for x in nodes[:, 0]], final_slip)
+    return nodes
+
+
+def write_traces(directory, midpoints, damage_type=None, weakened=None):
+    """traces.h5 of 20 m interfaces across the given midpoints (all weakened unless `weakened` says)."""
+    m = np.asarray(midpoints, float).reshape(-1, 2)
+    n = len(m)
+    with h5py.File(os.path.join(directory, "traces.h5"), "w") as f:
+        f["points"] = np.column_stack([np.repeat(m[:, 0], 2), (m[:, 1][:, None] + [-10.0, 10.0]).ravel()])
+        times = np.full(n, 0.5) if weakened is None else np.where(weakened, 0.5, -1.0)
+        f["weakening_time"] = times.reshape(-1, 1)
+        f["break_time"] = np.full((n, 1), -1.0)
+        f["damage_type"] = (np.zeros(n) if damage_type is None else np.asarray(damage_type, float)).reshape(-1, 1)
+
+
+class Work(unittest.TestCase):
+    def setUp(self):
+        self._tmp = tempfile.TemporaryDirectory(prefix="fracas-metrics-")
+        self.work = self._tmp.name
+
+    def tearDown(self):
+        self._tmp.cleanup()
+
+    def folder(self, name):
+        path = os.path.join(self.work, name)
+        os.makedirs(path, exist_ok=True)
+        return path
+
+
+class RuptureArrival(Work):
+    R0 = 1000.0
+
+    def test_arrival_on_each_side_and_their_mean(self):
+        # 3000 m/s to +x, 2000 m/s to -x from x = 0: at N R0 the + side arrives at N R0 / 3000.
+        run = self.folder("case")
+        straight_fault(run, -25000.0, 25000.0, lambda x: x / 3000.0 if x >= 0 else -x / 2000.0)
+        for n in (5, 10, 20):
+            plus, minus = n * self.R0 / 3000.0, n * self.R0 / 2000.0
+            self.assertAlmostEqual(sm.evaluate(f"rupture time at +{n} R0", run, self.R0), plus, places=9)
+            self.assertAlmostEqual(sm.evaluate(f"rupture time at -{n} R0", run, self.R0), minus, places=9)
+            self.assertAlmostEqual(sm.evaluate(f"rupture time at {n} R0", run, self.R0), (plus + minus) / 2,
+                                   places=9)
+
+    def test_no_arrival_beyond_the_ruptured_part(self):
+        run = self.folder("case")  # the + side stops at 8 km
+        straight_fault(run, -25000.0, 25000.0, lambda x: abs(x) / 3000.0 if x <= 8000.0 else -1.0)
+        self.assertIsNone(sm.evaluate("rupture time at +10 R0", run, self.R0))
+        self.assertAlmostEqual(sm.evaluate("rupture time at 10 R0", run, self.R0), 10000.0 / 3000.0, places=9)
+
+    def test_delay_against_the_reference(self):
+        # The case at 2500 m/s, the reference without damage at 3000 m/s, both ways, the reference's + side
+        # arrested at 15 km: delay = N R0 (1/2500 - 1/3000); at +20 R0 the reference never got there.
+        case, reference = self.folder("case"), self.folder("reference")
+        straight_fault(case, -25000.0, 25000.0, lambda x: abs(x) / 2500.0)
+        straight_fault(reference, -25000.0, 25000.0, lambda x: abs(x) / 3000.0 if x <= 15000.0 else -1.0)
+        for n in (5, 10):
+            expected = n * self.R0 * (1 / 2500.0 - 1 / 3000.0)
+            for name in (f"delay at {n} R0", f"delay at +{n} R0", f"delay at -{n} R0"):
+                self.assertAlmostEqual(sm.evaluate(name, case, self.R0, reference), expected, places=9)
+        self.assertIsNone(sm.evaluate("delay at +20 R0", case, self.R0, reference))
+        # Without a side: only the side both runs reached counts.
+        self.assertAlmostEqual(sm.evaluate("delay at 20 R0", case, self.R0, reference),
+                               20 * self.R0 * (1 / 2500.0 - 1 / 3000.0), places=9)
+
+    def test_a_delay_without_a_reference_is_refused(self):
+        run = self.folder("case")
+        straight_fault(run, -25000.0, 25000.0, lambda x: abs(x) / 3000.0)
+        with self.assertRaisesRegex(sm.MetricError, "needs a reference run"):
+            sm.evaluate("delay at 5 R0", run, self.R0)
+
+
+class ZoneWidth(Work):
+    R0 = 500.0  # windows of 1000 m
+
+    def expected_profile(self):
+        # Window [0, 1 km): distances 10, 20, ..., 100 m, whose 90th percentile (linear) is 90 + 0.1 x 10 = 91 m;
+        # window [-2, -1 km): all at 300 m; window [-1, 0 km) empty.
+        return [[-3.0, 300.0], [-1.0, None], [1.0, 91.0]]
+
+    def check(self, run):
+        profile = sm.evaluate("zone width profile", run, self.R0)
+        self.assertEqual([c for c, _ in profile], [c for c, _ in self.expected_profile()])
+        for (_, got), (_, want) in zip(profile, self.expected_profile()):
+            if want is None:
+                self.assertIsNone(got)
+            else:
+                self.assertAlmostEqual(got, want, places=6)
+        self.assertAlmostEqual(sm.evaluate("mean zone width", run, self.R0), (300.0 + 91.0) / 2, places=6)
+        self.assertAlmostEqual(sm.evaluate("mean zone width in R0", run, self.R0), (300.0 + 91.0) / 2 / self.R0,
+                               places=9)
+        in_R0 = sm.evaluate("zone width profile in R0", run, self.R0)
+        self.assertAlmostEqual(in_R0[2][1], 91.0 / self.R0, places=9)
+
+    def test_planar_fault_windows_of_2_R0_from_the_hypocentre(self):
+        run = self.folder("case")
+        straight_fault(run, -10000.0, 10000.0, lambda x: abs(x - 1000.0) / 3000.0)  # hypocentre at x = 1 km
+        d = 10.0 * np.arange(1, 11)
+        near = [(1500.0, (-1) ** k * dk) for k, dk in enumerate(d)]  # r = 500 m, both sides of the fault
+        far = [(-500.0, 300.0), (-400.0, -300.0)]  # r = -1500 and -1400 m
+        ignored = [(5000.0, 4000.0)]  # never weakened
+        write_traces(run, near + far + ignored, weakened=[True] * 12 + [False])
+        self.check(run)
+
+    def test_bent_fault_distance_to_the_polyline(self):
+        # Main fault along x to the kink at the origin, then a bend at 30 deg; the hypocentre at the kink.  The
+        # traces 500 m along the bend lie at 10 ... 100 m from it (|y| would be about 250 m), on both sides.
+        run = self.folder("case")
+        a = math.radians(30.0)
+        nodes = polyline([(-10000.0, 0.0), (0.0, 0.0), (10000.0 * math.cos(a), 10000.0 * math.sin(a))])
+        write_fault(run, nodes, np.abs(nodes[:, 2] - 10000.0) / 3000.0)
+        t, n = np.array([math.cos(a), math.sin(a)]), np.array([-math.sin(a), math.cos(a)])
+        near = [tuple(500.0 * t + (-1) ** k * dk * n) for k, dk in enumerate(10.0 * np.arange(1, 11))]
+        far = [(-1500.0, 300.0), (-1400.0, -300.0)]
+        write_traces(run, near + far)
+        self.check(run)
+
+    def test_a_run_without_a_damage_zone_is_named(self):
+        run = self.folder("case")
+        straight_fault(run, -10000.0, 10000.0, lambda x: abs(x) / 3000.0)
+        with self.assertRaisesRegex(sm.MetricError, "'mean zone width'.*no traces.h5"):
+            sm.evaluate("mean zone width", run, self.R0)
+
+    def test_two_faults_are_refused(self):
+        run = self.folder("case")
+        straight_fault(run, -10000.0, 10000.0, lambda x: abs(x) / 3000.0)
+        write_fault(run, polyline([(-5000.0, 2000.0), (5000.0, 2000.0)]), np.zeros(101), name="second", mode="a")
+        write_traces(run, [(0.0, 100.0)])
+        with self.assertRaisesRegex(sm.MetricError, "one fault.*'fault', 'second'"):
+            sm.evaluate("zone width profile", run, self.R0)
+
+
+class ExtensionalSide(Work):
+    def layout(self, run, slip, reverse=False):
+        # Hypocentre at x = 2 km.  Ahead of the front to +x: 6 traces below, 2 above; to -x: 3 above, 1 below.
+        straight_fault(run, -10000.0, 10000.0, lambda x: abs(x - 2000.0) / 3000.0, final_slip=slip,
+                       reverse=reverse)
+        points = [(2500.0 + 100 * k, -50.0) for k in range(6)] + [(3000.0, 80.0), (4000.0, 90.0)] + \
+                 [(1500.0 - 100 * k, 60.0) for k in range(3)] + [(-3000.0, -70.0)]
+        write_traces(run, points)
+
+    def test_right_lateral(self):
+        run = self.folder("case")
+        self.layout(run, +1.0)
+        self.assertAlmostEqual(sm.evaluate("extensional share", run, 500.0), 9 / 12, places=12)
+
+    def test_left_lateral_swaps_the_sides(self):
+        run = self.folder("case")
+        self.layout(run, -1.0)
+        self.assertAlmostEqual(sm.evaluate("extensional share", run, 500.0), 3 / 12, places=12)
+
+    def test_the_direction_the_fault_is_walked_does_not_matter(self):
+        # Walked towards -x, the plus side (left) is y < 0; right-lateral slip (y > 0 moving +x) moves it towards
+        # +s, so the slip is positive again and the answer the same.
+        run = self.folder("case")
+        self.layout(run, +1.0, reverse=True)
+        self.assertAlmostEqual(sm.evaluate("extensional share", run, 500.0), 9 / 12, places=12)
+
+    def test_a_fault_that_never_slipped_has_no_sense(self):
+        run = self.folder("case")
+        self.layout(run, 0.0)
+        with self.assertRaisesRegex(sm.MetricError, "slip sense"):
+            sm.evaluate("extensional share", run, 500.0)
+
+
+class Energy(Work):
+    def write(self, run, rows):
+        with open(os.path.join(run, "energy.csv"), "w") as f:
+            f.write(",".join(ENERGY_COLUMNS) + "\n")
+            for row in rows:
+                f.write(",".join(str(row.get(c, 0.0)) for c in ENERGY_COLUMNS) + "\n")
+
+    def test_fractions_of_the_fault_friction_from_the_last_row(self):
+        run = self.folder("case")
+        self.write(run, [{"fault friction": 1e9, "off-fault friction": 9e8, "off-fault cohesion tensile": 1e8},
+                         {"fault friction": 1e11, "off-fault friction": 2e10, "off-fault cohesion tensile": 1e9,
+                          "off-fault cohesion shear": 3e9}])
+        self.assertAlmostEqual(sm.evaluate("off-fault friction / fault friction", run, 1.0), 0.2, places=12)
+        self.assertAlmostEqual(sm.evaluate("off-fault cohesion / fault friction", run, 1.0), 0.04, places=12)
+
+    def test_no_fault_friction_gives_none_and_a_missing_column_is_named(self):
+        run = self.folder("case")
+        self.write(run, [{"off-fault friction": 1.0}])
+        self.assertIsNone(sm.evaluate("off-fault friction / fault friction", run, 1.0))
+        with open(os.path.join(run, "energy.csv"), "w") as f:
+            f.write("time,fault friction\n1,5\n")
+        with self.assertRaisesRegex(sm.MetricError, "off-fault cohesion tensile"):
+            sm.evaluate("off-fault cohesion / fault friction", run, 1.0)
+
+
+class KinkArrest(Work):
+    R0 = 552.0
+
+    def kink(self, run, ruptured):
+        """The kink scene's fault (12.5 km along x, then 7.5 km at 10 deg), nodes every 100 m; ruptured(s) says
+        which nodes ruptured, at times 1 + s / 3000."""
+        a = math.radians(10.0)
+        nodes = polyline([(-12500.0, 0.0), (0.0, 0.0), (7500.0 * math.cos(a), 7500.0 * math.sin(a))])
+        write_fault(run, nodes, [abs(s - 2000.0) / 3000.0 if ruptured(s) else -1.0 for s in nodes[:, 2]])
+
+    def test_arrested_3_km_along_the_bend_despite_a_patch_beyond(self):
+        run = self.folder("case")
+        self.kink(run, lambda s: s <= 15500.0 + 1e-6 or 17500.0 <= s <= 17700.0)
+        self.assertAlmostEqual(sm.evaluate("arrest along bend", run, self.R0), 3000.0, places=6)
+        self.assertAlmostEqual(sm.evaluate("arrest along bend in R0", run, self.R0), 3000.0 / self.R0, places=9)
+        self.assertIs(sm.evaluate("passes bend", run, self.R0), False)
+
+    def test_passes_to_the_end(self):
+        run = self.folder("case")
+        self.kink(run, lambda s: True)
+        self.assertAlmostEqual(sm.evaluate("arrest along bend", run, self.R0), 7500.0, places=6)
+        self.assertIs(sm.evaluate("passes bend", run, self.R0), True)
+
+    def test_arrested_before_the_bend(self):
+        run = self.folder("case")
+        self.kink(run, lambda s: s <= 11000.0)
+        self.assertEqual(sm.evaluate("arrest along bend", run, self.R0), 0.0)
+        self.assertIs(sm.evaluate("passes bend", run, self.R0), False)
+
+    def test_a_rupture_coming_from_the_bend_side_measures_towards_the_other_end(self):
+        run = self.folder("case")
+        a = math.radians(10.0)
+        nodes = polyline([(-12500.0, 0.0), (0.0, 0.0), (7500.0 * math.cos(a), 7500.0 * math.sin(a))])
+        # Hypocentre 1 km from the bend's tip; ruptured back to 4 km before the kink, on the main fault.
+        write_fault(run, nodes, [abs(s - 19000.0) / 3000.0 if s >= 8500.0 - 1e-6 else -1.0 for s in nodes[:, 2]])
+        self.assertAlmostEqual(sm.evaluate("arrest along bend", run, self.R0), 4000.0, places=6)
+
+    def test_a_straight_fault_has_no_bend(self):
+        run = self.folder("case")
+        straight_fault(run, -10000.0, 10000.0, lambda x: abs(x) / 3000.0)
+        with self.assertRaisesRegex(sm.MetricError, "no bend"):
+            sm.evaluate("arrest along bend", run, self.R0)
+
+
+STUDY = """<ParameterList name="Study">
+  <Parameter name="Name" type="string" value="groups"/>
+  <Parameter name="Base scene" type="string" value="{base}"/>
+  <ParameterList name="Sweeps">
+    <ParameterList name="strength">
+      <Parameter name="Path" type="string" value="Damage Zone->Interface Law->Tensile strength"/>
+      <Parameter name="Values" type="Array(double)" value="{{8e6, 1e7}}"/>
+    </ParameterList>
+    <ParameterList name="realization">
+      <Parameter name="Path" type="string" value="Mesh -> Realization"/>
+      <Parameter name="Values" type="Array(int)" value="{{1, 2, 3}}"/>
+    </ParameterList>
+  </ParameterList>
+  <Parameter name="Metrics" type="string" value="{metrics}"/>
+  {reference}
+  <ParameterList name="Run">
+    <Parameter name="Directory" type="string" value="studies"/>
+  </ParameterList>
+</ParameterList>
+"""
+REFERENCE = """<ParameterList name="Reference">
+    <Parameter name="Remove" type="Array(string)" value="{Damage Zone}"/>
+  </ParameterList>"""
+
+
+class StudyTable(Work):
+    def study(self, metrics="tensile share, zone width profile, passes bend", reference=""):
+        path = os.path.join(self.work, "study.xml")
+        base = os.path.abspath(os.path.join(REPO, "input", "planar_s1.0_damage_quick.xml"))
+        with open(path, "w") as f:
+            f.write(STUDY.format(base=base, metrics=metrics, reference=reference))
+        return study.Study(path)
+
+    def record(self, s, k, status="finished", **metrics):
+        directory = s.case_directory(k)
+        os.makedirs(directory, exist_ok=True)
+        with open(os.path.join(directory, "case.json"), "w") as f:
+            json.dump({"case": k, "values": s.cases()[k], "status": status, "steps": 100 + k, "loop_wall_s": 1.0,
+                       "metrics": metrics}, f)
+
+    def test_mean_and_spread_over_realizations(self):
+        s = self.study()
+        self.assertEqual(s.realization_sweeps(), ["realization"])
+        shares = [0.1, 0.2, 0.4, 0.5, 0.7, 0.3]  # cases 0-2: strength 8e6; 3-5: 1e7 (case 5 failed)
+        for k, share in enumerate(shares):
+            self.record(s, k, "failed" if k == 5 else "finished", **{
+                "tensile share": share, "zone width profile": [[1.0, 2.0], [3.0, None]], "passes bend": k % 2 == 0})
+        study.table(s)
+        with open(os.path.join(s.directory, "table_by_group.json")) as f:
+            groups = json.load(f)
+        self.assertEqual([g["strength"] for g in groups], [8e6, 1e7])
+        self.assertEqual([g["cases"] for g in groups], [[0, 1, 2], [3, 4, 5]])
+        self.assertEqual([g["realizations"] for g in groups], [[1, 2, 3], [1, 2]])
+        first, second = groups
+        self.assertAlmostEqual(first["tensile share mean"], 0.7 / 3, places=12)
+        self.assertAlmostEqual(first["tensile share std"], math.sqrt(((0.1 - 0.7 / 3) ** 2 + (0.2 - 0.7 / 3) ** 2
+                                                                       + (0.4 - 0.7 / 3) ** 2) / 2), places=12)
+        self.assertEqual(first["tensile share n"], 3)
+        self.assertAlmostEqual(second["tensile share mean"], 0.6, places=12)  # the failed case left out
+        self.assertAlmostEqual(second["tensile share std"], math.sqrt(0.02), places=12)
+        self.assertAlmostEqual(first["passes bend mean"], 2 / 3, places=12)  # cases 0 and 2 pass
+        self.assertEqual(first["zone width profile n"], 0)  # lists have no mean
+        self.assertAlmostEqual(first["steps mean"], 101.0, places=12)
+        with open(os.path.join(s.directory, "table_by_group.csv"), newline="") as f:
+            rows = list(csv.DictReader(f))
+        self.assertAlmostEqual(float(rows[1]["tensile share mean"]), 0.6, places=12)
+        with open(os.path.join(s.directory, "table.csv"), newline="") as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(json.loads(rows[0]["zone width profile"]), [[1.0, 2.0], [3.0, None]])
+
+    def test_one_reference_run_per_distinct_reference_scene(self):
+        s = self.study(metrics="delay at 5 R0", reference=REFERENCE)
+        cases = s.cases()
+        references = [s.reference_directory(c) for c in cases]
+        # The references drop the damage zone, so the swept strength no longer differs: one per realization.
+        self.assertEqual(len(set(references)), 3)
+        self.assertEqual(references[0], references[3])
+        text = s.scene_text(cases[0], reference=True)
+        self.assertNotIn("Damage Zone", text)
+        self.assertIn('name="Realization"', text)
+        self.assertIn("Damage Zone", s.scene_text(cases[0]))
+
+    def test_a_delay_needs_a_reference_and_a_removal_needs_its_target(self):
+        with self.assertRaisesRegex(study.StudyError, "'delay at 5 R0'.*Reference"):
+            self.study(metrics="delay at 5 R0")
+        s = self.study(metrics="delay at 5 R0", reference=REFERENCE.replace("Damage Zone", "Faults->none"))
+        with self.assertRaisesRegex(study.StudyError, "'Faults->none'"):
+            s.reference_directory(s.cases()[0])
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)

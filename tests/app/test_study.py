@@ -1,5 +1,6 @@
-"""The study driver (scripts/study.py): its metrics on synthetic results with known answers, and a two-case study
-of a quick scene run end to end, resumed, extended by a case, and written as a Slurm job array."""
+"""The study driver (scripts/study.py): its metrics on synthetic results with known answers (more in
+test_study_metrics.py), a two-case study of a quick scene run end to end, resumed, extended by a case, and written
+as a Slurm job array, and two mesh realizations of the damage scene against their reference runs."""
 import json
 import os
 import subprocess
@@ -88,6 +89,10 @@ STUDY = """<ParameterList name="Study">
 </ParameterList>
 """
 
+REFERENCE = """  <ParameterList name="Reference">
+    <Parameter name="Remove" type="Array(string)" value="{Damage Zone}"/>
+  </ParameterList>"""
+
 
 class Driver(harness.WorkDirTest):
     def study(self, values, extra=""):
@@ -132,6 +137,40 @@ class Driver(harness.WorkDirTest):
             script = f.read()
         self.assertIn("#SBATCH --array=0-2", script)  # the grown study: three cases
         self.assertIn("run-case", script)
+
+    def test_realizations_against_a_reference_without_damage(self):
+        # Two mesh realizations of the quick damage scene for 3 s, each against its own scene without the damage
+        # zone (the Reference), and the table over the realizations.
+        base = os.path.abspath(os.path.join(harness.HERE, "..", "..", "input", "planar_s1.0_damage_quick.xml"))
+        text = STUDY.format(base=base, values="", extra=", delay at 2 R0, off-fault friction / fault friction")
+        text = text.replace('"ds"', '"realization"').replace("Mesh->Fine element size", "Mesh->Realization")
+        text = text.replace('type="Array(double)" value="{}"', 'type="Array(int)" value="{1, 2}"')
+        text = text.replace('<ParameterList name="Run">', REFERENCE + '\n  <ParameterList name="Run">')
+        path = harness.write_scene(self.work, "study.xml", text)
+        result = self.run_study("run", path)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        directory = os.path.join(self.work, "studies", "two_sizes")
+        references = sorted(d for d in os.listdir(directory) if d.startswith("reference_"))
+        self.assertEqual(len(references), 2, "one reference run per realization")
+        with open(os.path.join(directory, "table.json")) as f:
+            rows = json.load(f)
+        delays = [r["delay at 2 R0"] for r in rows]
+        for r in rows:
+            self.assertEqual(r["status"], "finished", r)
+            self.assertIsInstance(r["delay at 2 R0"], float)
+            self.assertTrue(-1.0 < r["delay at 2 R0"] < 1.0, r)
+            self.assertTrue(0.0 <= r["off-fault friction / fault friction"] < 1.0, r)
+        with open(os.path.join(directory, "table_by_group.json")) as f:
+            groups = json.load(f)
+        self.assertEqual(len(groups), 1)
+        self.assertEqual(groups[0]["realizations"], [1, 2])
+        self.assertEqual(groups[0]["delay at 2 R0 n"], 2)
+        self.assertAlmostEqual(groups[0]["delay at 2 R0 mean"], sum(delays) / 2, places=12)
+        self.assertAlmostEqual(groups[0]["delay at 2 R0 std"], abs(delays[0] - delays[1]) / 2 ** 0.5, places=12)
+        stamps = [os.path.getmtime(os.path.join(directory, d, "reference.json")) for d in references]
+        again = self.run_study("run", path)
+        self.assertIn("2 finished, running 0", again.stdout)
+        self.assertEqual(stamps, [os.path.getmtime(os.path.join(directory, d, "reference.json")) for d in references])
 
     def test_an_unknown_metric_fails_before_any_run(self):
         result = self.run_study("run", self.study("460", extra=", speed of light"))

@@ -336,7 +336,8 @@ def bend_node(fault, min_turn_degrees=1.0):
 def arrest_along_bend(results):
     """(arrest distance (m), passes): walking from the bend node away from the hypocentre, the along-fault
     distance from the bend to the last node before the first that never ruptured (rupture_time < 0); 0 where
-    the bend node itself never ruptured.  `passes` is whether every node up to the fault's end ruptured."""
+    the bend node itself never ruptured.  `passes` is whether every node up to the fault's end ruptured (its last
+    node in faults.h5, which records the nodes between the tips: one element short of the tip)."""
     fault = single_fault(results, "arrest along bend")
     k = bend_node(fault)
     hypo = hypocentre_m(fault)

@@ -50,3 +50,6 @@ set_tests_properties(app_study PROPERTIES LABELS "app;studies")
 # The study metrics and the study table's groups on synthetic results with known answers (no fracas run).
 add_test(NAME study_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_study_metrics.py)
 set_tests_properties(study_metrics PROPERTIES LABELS "unit;studies")
+# The open questions' metrics (scripts/fault_metrics.py) on synthetic traces and profiles (no fracas run).
+add_test(NAME fault_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_fault_metrics.py)
+set_tests_properties(fault_metrics PROPERTIES LABELS "unit;studies;faults")

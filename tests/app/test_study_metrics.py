@@ -17,6 +17,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.join(HERE, "..", "..")
 sys.path.insert(0, os.path.join(REPO, "scripts"))
 import study  # noqa: E402
+import accuracy_map  # noqa: E402
 import study_metrics as sm  # noqa: E402
 
 ENERGY_COLUMNS = ["time", "step", "kinetic", "strain", "stiffness damping", "boundary load work",
@@ -379,6 +380,20 @@ class StudyTable(Work):
         s = self.study(metrics="delay at 5 R0", reference=REFERENCE.replace("Damage Zone", "Faults->none"))
         with self.assertRaisesRegex(study.StudyError, "'Faults->none'"):
             s.reference_directory(s.cases()[0])
+
+
+class AccuracyMap(unittest.TestCase):
+    def test_error_against_the_finest_group(self):
+        groups = [{"ds": 100.0, "loop_wall_s mean": 10.0, "width mean": 410.0, "width std": 5.0, "width n": 3},
+                  {"ds": 400.0, "loop_wall_s mean": 1.0, "width mean": 470.0, "width std": 9.0, "width n": 3},
+                  {"ds": 200.0, "loop_wall_s mean": 3.0, "width mean": 430.0, "width std": 6.0, "width n": 3},
+                  {"ds": None, "loop_wall_s mean": 3.0, "width mean": 1.0}]
+        rows = accuracy_map.map_rows(groups, "ds", ["width"])
+        self.assertEqual([r[0] for r in rows], [400.0, 200.0, 100.0])  # coarse to fine
+        self.assertEqual([r[2]["width"][3] for r in rows], [60.0, 20.0, 0.0])
+        self.assertEqual(rows[0][1], 1.0)
+        table = accuracy_map.markdown(rows, "ds", ["width"], r0=1200.0)
+        self.assertIn("| 400 | 3 | 1 | 470 ± 9 (3) |", table)
 
 
 if __name__ == "__main__":

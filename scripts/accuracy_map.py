@@ -4,13 +4,15 @@ resolution and Mesh->Realization): per group (one resolution), the mean and spre
 metric, its difference from the finest group's mean, and the mean wall time of the time loop.
 
   <study dir>/accuracy_map.png   per metric: |mean - finest mean| against loop wall time, log-log, error bars the
-                                 standard deviation over realizations (the finest group's spread drawn as a band)
+                                 standard deviation over realizations (the finest group's spread as a dashed line)
   stdout                         the same as a Markdown table (for docs/accuracy.md)
 
-Usage: accuracy_map.py STUDY_DIR --sweep NAME [--finest min|max] [--metrics "m1, m2"] [--r0 M]
+Usage: accuracy_map.py STUDY_DIR --sweep NAME [--finest min|max] [--metrics "m1, m2"] [--r0 M] [--wall V=S,...]
   --sweep   the swept column that sets the resolution (e.g. ds: Mesh->Fine element size)
   --finest  which end of the sweep is the finest (default min: the smallest element size)
   --r0      print the sweep also as R0 / value (the resolution R0/ds)
+  --wall    loop wall times measured apart (sweep value = seconds), in place of the study's own: cases that ran
+            2 at a time beside other work measure the machine's load, not their cost
 """
 import argparse
 import json
@@ -76,14 +78,19 @@ def plot(rows, metrics, path):
     for ax, m in zip(axes.ravel(), metrics):
         points = [(wall, values[m][3], values[m][1]) for _, wall, values in rows[:-1]
                   if wall and values[m][3] is not None]
+        spread = rows[-1][2][m][1]
         if points:
             walls, errors, spreads = zip(*points)
-            ax.errorbar(walls, [max(e, 1e-300) for e in errors], yerr=[s or 0.0 for s in spreads], fmt="o-")
-            spread = rows[-1][2][m][1]
+            # Error bars: the spread over realizations, cut at the bottom so that they stay on a log axis.
+            lower = [min(sp or 0.0, 0.9 * e) for e, sp in zip(errors, spreads)]
+            ax.errorbar(walls, errors, yerr=[lower, [sp or 0.0 for sp in spreads]], fmt="o-", capsize=3)
             if spread:
-                ax.axhspan(1e-300, spread, color="0.85", label="finest: spread")
+                ax.axhline(spread, color="0.5", ls="--", lw=1, label="finest: spread")
+                ax.legend(fontsize=7)
+            floor = min([e for e in errors if e > 0] + ([spread] if spread else []), default=1.0)
             ax.set_xscale("log")
             ax.set_yscale("log")
+            ax.set_ylim(bottom=0.3 * floor)
         ax.set_title(m, fontsize=9)
         ax.set_xlabel("loop wall time (s)")
         ax.set_ylabel("|mean - finest|")
@@ -100,12 +107,16 @@ def main(argv=None):
     parser.add_argument("--finest", choices=("min", "max"), default="min")
     parser.add_argument("--metrics")
     parser.add_argument("--r0", type=float)
+    parser.add_argument("--wall")
     a = parser.parse_args(argv)
     groups = load_groups(a.directory)
     metrics = ([m.strip() for m in a.metrics.split(",")] if a.metrics else
                sorted({k[:-5] for g in groups for k in g if k.endswith(" mean")} - {"loop_wall_s", "process_wall_s",
                                                                                   "steps", "updates_per_s"}))
     rows = map_rows(groups, a.sweep, metrics, a.finest)
+    if a.wall:
+        measured = {float(k): float(v) for k, v in (item.split("=") for item in a.wall.split(","))}
+        rows = [(value, measured.get(float(value), wall), values) for value, wall, values in rows]
     print(markdown(rows, a.sweep, metrics, a.r0))
     plot(rows, metrics, os.path.join(a.directory, "accuracy_map.png"))
 

@@ -346,10 +346,30 @@ def run_case(study, k, fracas):
     return record
 
 
-def table(study):
+def complete_metrics(study, k, record, fracas):
+    """Evaluates the study's metrics that a finished case's record lacks (the study's Metrics grew after the case
+    ran: the results are still there, so the case need not run again) and rewrites its case.json."""
+    missing = [m for m in study.metrics if m not in (record.get("metrics") or {})]
+    if record.get("status") != "finished" or not missing:
+        return record
+    directory = study.case_directory(k)
+    results = study_metrics.results_directory(directory)
+    reference = None
+    if record.get("reference"):
+        reference = study_metrics.results_directory(os.path.join(study.directory, record["reference"]))
+    R0 = study.R0 or study_metrics.process_zone(fracas, os.path.join(directory, "scene.xml"), results)
+    metrics = dict(record.get("metrics") or {})
+    metrics.update({m: study_metrics.evaluate(m, results, R0, reference) for m in missing})
+    record["metrics"] = metrics
+    with open(os.path.join(directory, "case.json"), "w") as f:
+        json.dump(record, f, indent=1)
+    return record
+
+
+def table(study, fracas=None):
     """table.csv and table.json from the cases' records, and table.png (each metric against loop wall time)."""
     records = [read_record(study.case_directory(k)) for k in range(len(study.cases()))]
-    records = [r for r in records if r is not None]
+    records = [complete_metrics(study, k, r, fracas) for k, r in enumerate(records) if r is not None]
     columns = ["case"] + [s[0] for s in study.sweeps] + ["status", "exit", "commit", "ranks", "threads", "steps",
                                                         "loop_wall_s", "process_wall_s", "updates_per_s",
                                                         "balance_error"] + study.metrics
@@ -482,7 +502,7 @@ def main(argv=None):
                 for record in pool.map(lambda k: run_case(study, k, a.fracas), todo):
                     print(f"case {record['case']} {record['values']}: {record['status']}"
                           + (f" ({record.get('error')})" if record["status"] != "finished" else ""))
-            rows = table(study)
+            rows = table(study, a.fracas)
             print(f"table: {os.path.join(study.directory, 'table.csv')}")
             return 0 if all(r["status"] == "finished" for r in rows) else 3
         if a.command == "run-case":
@@ -492,7 +512,7 @@ def main(argv=None):
         if a.command == "slurm":
             print(slurm_script(study, a.fracas))
             return 0
-        table(study)
+        table(study, a.fracas)
         return 0
     except (StudyError, ET.ParseError, study_metrics.MetricError) as e:
         print(f"study: error: {e}", file=sys.stderr)

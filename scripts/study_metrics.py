@@ -8,6 +8,9 @@
     weakened per km, broken per km, zone width, tensile share
                                  counts of the damage zone's traces per km of fault, their 90th percentile
                                  distance from the fault (m), the share of tensile ones
+    weakened length per km, broken length per km
+                                 the total length of those traces per km of fault (m/km): unlike the counts,
+                                 it does not grow with the number of edges a finer mesh has
     zone width profile [in R0], mean zone width [in R0]
                                  the 90th percentile distance in windows of 2 R0 along the fault (m or R0)
     extensional share            the share of the weakened traces on the extensional side of the fronts
@@ -32,7 +35,8 @@ class MetricError(Exception):
     pass
 
 
-FIXED = ("front transition", "handover", "weakened per km", "broken per km", "zone width", "tensile share",
+FIXED = ("front transition", "handover", "weakened per km", "broken per km", "weakened length per km",
+         "broken length per km", "zone width", "tensile share",
          "zone width profile", "zone width profile in R0", "mean zone width", "mean zone width in R0",
          "extensional share", "off-fault friction / fault friction", "off-fault cohesion / fault friction",
          "arrest along bend", "arrest along bend in R0", "passes bend")
@@ -157,6 +161,27 @@ def traces_file(results, metric):
         raise MetricError(f"metric '{metric}' needs the damage zone's traces, and {results} has no traces.h5 "
                           "(a scene without a Damage Zone)")
     return path
+
+
+def _fault_length_m(results):
+    """The total length of the fault lines in faults.h5 (m)."""
+    length = 0.0
+    with h5py.File(ra.faults_file(results), "r") as f:
+        for name in f:
+            nodes = np.array(f[name]["nodes"])
+            length += float(np.sum(np.hypot(np.diff(nodes[:, 0]), np.diff(nodes[:, 1]))))
+    if length <= 0.0:
+        raise MetricError(f"{results} has no fault to measure traces per km against")
+    return length
+
+
+def trace_length_per_km(results, which):
+    """The summed length (m) of the interfaces of traces.h5 that weakened (or broke), per km of the fault lines."""
+    with h5py.File(traces_file(results, f"{which} length per km"), "r") as f:
+        times = np.array(f["weakening_time" if which == "weakened" else "break_time"]).reshape(-1)
+        points = np.array(f["points"]).reshape(-1, 2, 2)
+    lengths = np.hypot(*(points[:, 1] - points[:, 0]).T)
+    return float(np.sum(lengths[times >= 0.0])) / (_fault_length_m(results) / 1000.0)
 
 
 def traces_per_km(results, which):
@@ -381,4 +406,6 @@ def evaluate(metric, results, R0, reference=None):
     if kind in ("arrest along bend", "arrest along bend in R0", "passes bend"):
         distance, passes = arrest_along_bend(results)
         return passes if kind == "passes bend" else distance / R0 if kind.endswith("in R0") else distance
+    if kind.endswith("length per km"):
+        return trace_length_per_km(results, kind.split()[0])
     return traces_per_km(results, kind.split()[0])

@@ -23,7 +23,7 @@
   <ParameterList name="Reference">
     <Parameter name="Remove" type="Array(string)" value="{Damage Zone}"/>
   </ParameterList>
-  <Parameter name="Metrics" type="string" value="rupture time at 5 R0, rupture time at 10 R0, delay at 5 R0, delay at 10 R0, weakened per km, broken per km, zone width, mean zone width in R0, extensional share, tensile share, off-fault cohesion / fault friction, off-fault friction / fault friction"/>
+  <Parameter name="Metrics" type="string" value="rupture time at 5 R0, rupture time at 10 R0, delay at 5 R0, delay at 10 R0, weakened per km, broken per km, weakened length per km, broken length per km, zone width, mean zone width in R0, extensional share, tensile share, off-fault cohesion / fault friction, off-fault friction / fault friction"/>
   <ParameterList name="Run">
     <Parameter name="Parallel cases" type="int" value="2"/>
     <Parameter name="Directory" type="string" value="../../studies"/>

@@ -53,6 +53,9 @@ class Metrics(harness.WorkDirTest):
         synthetic_results(self.work, 3000.0, 36, 12)  # 24 km of fault
         self.assertAlmostEqual(study_metrics.evaluate("weakened per km", self.work, R0), 1.5, places=12)
         self.assertAlmostEqual(study_metrics.evaluate("broken per km", self.work, R0), 0.5, places=12)
+        # Every synthetic trace is 50 m long: 36 x 50 m and 12 x 50 m over 24 km.
+        self.assertAlmostEqual(study_metrics.evaluate("weakened length per km", self.work, R0), 75.0, places=9)
+        self.assertAlmostEqual(study_metrics.evaluate("broken length per km", self.work, R0), 25.0, places=9)
 
     def test_zone_width_and_tensile_share(self):
         synthetic_results(self.work, 3000.0, 40, 0)  # midpoints 25, 50, ..., 1000 m from the fault
@@ -171,6 +174,22 @@ class Driver(harness.WorkDirTest):
         again = self.run_study("run", path)
         self.assertIn("2 finished, running 0", again.stdout)
         self.assertEqual(stamps, [os.path.getmtime(os.path.join(directory, d, "reference.json")) for d in references])
+
+        # A metric added to the study later is evaluated on the finished cases' results, without running them.
+        logs = [os.path.getmtime(os.path.join(directory, f"case_{k}", "fracas.log")) for k in (0, 1)]
+        with open(path) as f:
+            grown = f.read().replace("off-fault friction / fault friction", "off-fault friction / fault friction, "
+                                     "weakened length per km, delay at 3 R0")
+        harness.write_scene(self.work, "study.xml", grown)
+        table = self.run_study("table", path)
+        self.assertEqual(table.returncode, 0, table.stdout + table.stderr)
+        self.assertEqual(logs, [os.path.getmtime(os.path.join(directory, f"case_{k}", "fracas.log")) for k in (0, 1)])
+        with open(os.path.join(directory, "table.json")) as f:
+            rows = json.load(f)
+        for k, r in enumerate(rows):
+            results = study_metrics.results_directory(os.path.join(directory, f"case_{k}"))
+            self.assertEqual(r["weakened length per km"], study_metrics.evaluate("weakened length per km", results, R0))
+            self.assertIsInstance(r["delay at 3 R0"], float)
 
     def test_an_unknown_metric_fails_before_any_run(self):
         result = self.run_study("run", self.study("460", extra=", speed of light"))

@@ -188,14 +188,7 @@ def traces_per_km(results, which):
     """Interfaces of traces.h5 that weakened (or broke) per km of the fault lines in faults.h5."""
     with h5py.File(traces_file(results, f"{which} per km"), "r") as f:
         times = np.array(f["weakening_time" if which == "weakened" else "break_time"])
-    length = 0.0
-    with h5py.File(ra.faults_file(results), "r") as f:
-        for name in f:
-            nodes = np.array(f[name]["nodes"])
-            length += float(np.sum(np.hypot(np.diff(nodes[:, 0]), np.diff(nodes[:, 1]))))
-    if length <= 0.0:
-        raise MetricError(f"{results} has no fault to measure traces per km against")
-    return float(np.sum(times >= 0.0)) / (length / 1000.0)
+    return float(np.sum(times >= 0.0)) / (_fault_length_m(results) / 1000.0)
 
 
 def _fault_segments(results):

@@ -17,7 +17,6 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
-#include <optional>
 #include <sstream>
 
 namespace fracas::driver {
@@ -181,7 +180,8 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     const long total = scene.numSteps();
     const RecordSchedule snapshots(settings.output.interval, dt, total);
     const RecordSchedule energyRows(settings.output.energyInterval, dt, total);
-    std::optional<EnergyLedger> energyBefore;  // the step before a row's time
+    EnergyLedger energyBefore;  // the step before a row's time, when energyKept
+    bool energyKept = false;
     const long checkpointEvery = stepsPer(settings.checkpoint.interval, dt, 0);
     constexpr long finiteCheckEvery = 100, signalCheckEvery = 20;
     // The balance is judged from this step on: a nucleation's sudden stress drop makes the first few steps'
@@ -193,7 +193,7 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     if (options.restart) {
       // The kept state of a record time inside the next step was lost with the interruption: it is this one.
       if (snapshots.keepForNext(resumeStep, integrator.time())) writer.keepForBlend();
-      if (energyRows.keepForNext(resumeStep, integrator.time())) energyBefore = integrator.energy();
+      if (energyRows.keepForNext(resumeStep, integrator.time())) energyBefore = integrator.energy(), energyKept = true;
       for (const auto& m : integrator.modules()) m->resumeOutput(integrator.currentState(), resumeStep);
     }
     faults::CausalityGuard causality = causalityGuard(scene);
@@ -227,12 +227,12 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
         const EnergyLedger energy = integrator.energy();
         if (energyRow.record)
           output.time([&] {
-            const bool between = energyRow.weight < 1.0 && energyBefore;
+            const bool between = energyRow.weight < 1.0 && energyKept;
             energyLog.append(s, energyRow.time,
-                             between ? EnergyLog::blend(*energyBefore, energy, energyRow.weight) : energy,
+                             between ? EnergyLog::blend(energyBefore, energy, energyRow.weight) : energy,
                              initialTotal);
           });
-        energyBefore.reset();
+        energyKept = keepEnergy;
         if (keepEnergy) energyBefore = energy;
         const double error = EnergyLog::relativeEnergyError(energy, initialTotal);
         const bool judged = s >= balanceWarmUpSteps;

@@ -11,45 +11,36 @@ void FaultModule::openOutput(const std::string& directory, long resumeAfterStep)
                                                 resumeAfterStep);
 }
 
-const RecordSchedule& FaultModule::schedule(double dt) {
-  // Default interval: every 5 steps.
-  if (!schedule_) schedule_.emplace(spec_.outputInterval, dt, 5);
-  return *schedule_;
+std::vector<double> FaultModule::recordValues(const StepState& state) const {
+  std::vector<double> values, rupture;
+  rootRecord(state, values, rupture);
+  values.insert(values.end(), rupture.begin(), rupture.end());
+  return values;
 }
 
 void FaultModule::writeOutput(const StepState& state, long step, bool last) {
-  const RecordSchedule& when = schedule(state.dt);
-  const RecordSchedule::Due due = when.due(step, state.time, last);
-  if (due.record) record(state, step, due, last);
-  if (when.keepForNext(step, state.time)) keep(state);
+  records_.offer(step, state.time, state.dt, last, [&] { return recordValues(state); },
+                 [&](const RecordSchedule::Due& due, std::vector<double> blended, const std::vector<double>& current) {
+                   ++recordsTaken_;
+                   if (mesh_->rank() != 0) return;
+                   const size_t n = nodes_.size();
+                   blended.resize(4 * n);
+                   // A point that ruptured after the record time had not yet ruptured at it.
+                   std::vector<double> rupture(current.begin() + 4 * n, current.end());
+                   for (double& t : rupture)
+                     if (t > due.time) t = -1.0;
+                   recorder_->append(step, due.time, blended, rupture);
+                   if (last) recorder_->flush();
+                   latestRupture_ = std::move(rupture);
+                 });
+}
+
+void FaultModule::resumeOutput(const StepState& state, long step) {
+  records_.resume(step, state.time, state.dt, [&] { return recordValues(state); });
 }
 
 void FaultModule::flushOutput() {
   if (recorder_) recorder_->flush();
-}
-
-void FaultModule::resumeOutput(const StepState& state, long step) {
-  if (schedule(state.dt).keepForNext(step, state.time)) keep(state);
-}
-
-void FaultModule::keep(const StepState& state) {
-  std::vector<double> values, rupture;
-  rootRecord(state, values, rupture);
-  blend_.keep(std::move(values));
-}
-
-void FaultModule::record(const StepState& state, long step, const RecordSchedule::Due& due, bool last) {
-  std::vector<double> values, rupture;
-  rootRecord(state, values, rupture);
-  ++recordsTaken_;
-  if (mesh_->rank() != 0) return;
-  values = blend_.blend(std::move(values), due.weight);
-  // A point that ruptured after the record time had not yet ruptured at it.
-  for (double& t : rupture)
-    if (t > due.time) t = -1.0;
-  recorder_->append(step, due.time, values, rupture);
-  if (last) recorder_->flush();
-  latestRupture_ = std::move(rupture);
 }
 
 std::vector<std::array<double, 2>> FaultModule::nucleationPoints() const {

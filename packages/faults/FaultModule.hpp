@@ -8,7 +8,6 @@
 #include "fracas/RecordSchedule.hpp"
 
 #include <memory>
-#include <optional>
 
 namespace fracas::faults {
 
@@ -57,14 +56,11 @@ class FaultModule : public Module {
   const Discretization* mesh_ = nullptr;  // set by the method's setup
 
  private:
-  const RecordSchedule& schedule(double dt);
-  // The record of the state just reached, blended with the kept one when the record time lies before it.
-  void record(const StepState& state, long step, const RecordSchedule::Due& due, bool last);
-  void keep(const StepState& state);  // collective: the state before a record time, for its blend
+  // Collective: on rank 0 the record's values (N x 4) followed by the rupture times (N); empty elsewhere.
+  std::vector<double> recordValues(const StepState& state) const;
 
   std::unique_ptr<FaultRecorder> recorder_;
-  std::optional<RecordSchedule> schedule_;
-  SeriesBlend blend_;  // rank 0: the kept record's values
+  TimedRecords records_{spec_.outputInterval, 5};  // default interval: every 5 steps
   std::vector<double> latestRupture_;
   long recordsTaken_ = 0;
 };

@@ -8,7 +8,7 @@ namespace fracas::interfaces {
 DamageZoneModule::DamageZoneModule(InterfaceSet interfaces, DamageParameters parameters, double traceInterval,
                                    std::vector<std::pair<std::string, std::string>> derived)
     : interfaces_(std::move(interfaces)), parameters_(parameters), traceInterval_(traceInterval),
-      derived_(std::move(derived)) {}
+      derived_(std::move(derived)), records_(traceInterval, 1) {}
 
 std::string DamageZoneModule::name() const {
   return "damage zone (" + std::to_string(interfaces_.numGlobal()) + " cohesive interfaces)";
@@ -41,37 +41,29 @@ void DamageZoneModule::openOutput(const std::string& directory, long resumeAfter
   traces_ = std::make_unique<TraceWriter>(directory, resumeAfterStep);
 }
 
-const RecordSchedule& DamageZoneModule::traceSchedule(double dt) {
-  if (!traceSchedule_) traceSchedule_.emplace(traceInterval_, dt, 1);
-  return *traceSchedule_;
-}
-
-void DamageZoneModule::keepTraces() { traceBlend_.keep(interfaces_.rootTraceValues()); }
-
 void DamageZoneModule::resumeOutput(const StepState& state, long step) {
-  if (traceInterval_ > 0.0 && traceSchedule(state.dt).keepForNext(step, state.time)) keepTraces();
+  if (traceInterval_ > 0.0) records_.resume(step, state.time, state.dt, [&] { return interfaces_.rootTraceValues(); });
 }
 
 void DamageZoneModule::writeOutput(const StepState& state, long step, bool last) {
-  // Trace interval 0: the final state only.
-  const RecordSchedule& when = traceSchedule(state.dt);
-  const RecordSchedule::Due due = traceInterval_ > 0.0 ? when.due(step, state.time, last)
-                                                       : RecordSchedule::Due{last, state.time, 1.0};
-  if (due.record) writeTraces(interfaces_.rootTraceValues(), due, step);
-  if (traceInterval_ > 0.0 && when.keepForNext(step, state.time)) keepTraces();
+  auto write = [&](const RecordSchedule::Due& due, const std::vector<double>& blended,
+                   const std::vector<double>& current) { writeTraces(blended, current, due.time, step); };
+  if (traceInterval_ > 0.0)
+    records_.offer(step, state.time, state.dt, last, [&] { return interfaces_.rootTraceValues(); }, write);
+  else if (last)  // Trace interval 0: the final state only
+    write({true, state.time, 1.0}, interfaces_.rootTraceValues(), interfaces_.rootTraceValues());
 }
 
-void DamageZoneModule::writeTraces(std::vector<double> values, const RecordSchedule::Due& due, long step) {
+void DamageZoneModule::writeTraces(std::vector<double> values, const std::vector<double>& current, double time,
+                                   long step) {
   if (values.empty()) return;  // not rank 0
-  // At a trace time between two steps: D and D^T blended from the steps around it; an interface that reached its
-  // strength or broke after that time had not yet.
-  const std::vector<double> after = values;
-  values = traceBlend_.blend(std::move(values), due.weight);
+  // At a trace time between two steps D and D^T are blended from the steps around it; the event times are the
+  // step's own, and an interface that reached its strength or broke after the trace time had not yet.
   for (size_t g = 0; 4 * g < values.size(); ++g) {
     double* v = &values[4 * g];
-    v[0] = after[4 * g];
-    v[1] = after[4 * g + 1] > due.time ? -1.0 : after[4 * g + 1];
-    if (v[0] > due.time) v[0] = -1.0, v[2] = 0.0, v[3] = 0.0;  // it weakened after the trace time
+    v[0] = current[4 * g];
+    v[1] = current[4 * g + 1] > time ? -1.0 : current[4 * g + 1];
+    if (v[0] > time) v[0] = -1.0, v[2] = 0.0, v[3] = 0.0;  // it weakened after the trace time
   }
   const auto& inputs = interfaces_.inputs();
   std::vector<Trace> traces;
@@ -81,7 +73,7 @@ void DamageZoneModule::writeTraces(std::vector<double> values, const RecordSched
     traces.push_back({interfaces_.endPoint(g, 0), interfaces_.endPoint(g, 1), static_cast<long long>(g), v[0], v[1],
                       v[2], v[3]});
   }
-  traces_->write(traces, due.time, step);
+  traces_->write(traces, time, step);
 }
 
 }  // namespace fracas::interfaces

@@ -8,7 +8,6 @@
 #include "fracas/RecordSchedule.hpp"
 
 #include <memory>
-#include <optional>
 
 namespace fracas::interfaces {
 
@@ -42,12 +41,10 @@ class DamageZoneModule : public Module {
   double traceInterval_;
   std::vector<std::pair<std::string, std::string>> derived_;
   std::unique_ptr<TraceWriter> traces_;
-  const RecordSchedule& traceSchedule(double dt);
-  void keepTraces();  // collective: the state before a trace time, for its blend
-  void writeTraces(std::vector<double> rootValues, const RecordSchedule::Due& due, long step);
+  // rootValues, current: rank 0's trace values (rootTraceValues), blended at a trace time and of the step itself.
+  void writeTraces(std::vector<double> rootValues, const std::vector<double>& current, double time, long step);
 
-  std::optional<RecordSchedule> traceSchedule_;
-  SeriesBlend traceBlend_;  // rank 0: the trace values of the step before a trace time
+  TimedRecords records_;
 };
 
 }  // namespace fracas::interfaces

@@ -88,16 +88,6 @@ void SeriesGroup::createSeries(const std::string& dataset, size_t columns, const
   H5Sclose(space);
 }
 
-size_t SeriesGroup::numRows(const std::string& dataset) const {
-  const hid_t set = checkId(H5Dopen2(group_, dataset.c_str(), H5P_DEFAULT), "open " + dataset, file_);
-  const hid_t space = H5Dget_space(set);
-  hsize_t dims[2] = {0, 0};
-  H5Sget_simple_extent_dims(space, dims, nullptr);
-  H5Sclose(space);
-  H5Dclose(set);
-  return dims[0];
-}
-
 void SeriesGroup::appendRow(const std::string& dataset, const double* values, size_t columns) {
   const hid_t set = checkId(H5Dopen2(group_, dataset.c_str(), H5P_DEFAULT), "open " + dataset, file_);
   hid_t space = H5Dget_space(set);

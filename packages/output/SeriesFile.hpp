@@ -24,7 +24,6 @@ class SeriesGroup {
   void createSeries(const std::string& dataset, size_t columns, const std::string& unit);
   void appendRow(const std::string& dataset, const double* values, size_t columns);
   void truncateRows(const std::string& dataset, size_t rows, size_t columns);
-  size_t numRows(const std::string& dataset) const;
   std::vector<double> read(const std::string& dataset) const;  // all of it, row-major
   // A fixed dataset, replaced if present.
   void writeFixed(const std::string& dataset, const std::vector<double>& values, size_t rows, size_t columns,

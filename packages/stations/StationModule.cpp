@@ -8,7 +8,7 @@ namespace fracas::stations {
 
 StationModule::StationModule(double interval, std::vector<BodyStation> body, std::vector<FaultStation> fault,
                              const elasticity::ElasticityModule* elasticity)
-    : interval_(interval), body_(std::move(body)), fault_(std::move(fault)), elasticity_(elasticity) {}
+    : body_(std::move(body)), fault_(std::move(fault)), elasticity_(elasticity), records_(interval, 1) {}
 
 std::string StationModule::name() const {
   return "stations (" + std::to_string(body_.size()) + " in the body, " + std::to_string(fault_.size()) +
@@ -30,11 +30,6 @@ void StationModule::setup(const SetupContext& context) {
     const bool owned = elements.getLocalElement(station.where.element) != invalid;
     ownedElement_.push_back(owned ? mesh_->localElement(station.where.element) : -1);
   }
-}
-
-const RecordSchedule& StationModule::schedule(double dt) {
-  if (!schedule_) schedule_.emplace(interval_, dt, 1);
-  return *schedule_;
 }
 
 std::vector<double> StationModule::rootValues(const StepState& state) const {
@@ -101,20 +96,16 @@ void StationModule::openOutput(const std::string& directory, long resumeAfterSte
 }
 
 void StationModule::writeOutput(const StepState& state, long step, bool last) {
-  const RecordSchedule& when = schedule(state.dt);
-  const RecordSchedule::Due due = when.due(step, state.time, last);
-  if (due.record) {
-    std::vector<double> values = blend_.blend(rootValues(state), due.weight);
-    if (recorder_) {
-      recorder_->append(step, due.time, values);
-      if (last) recorder_->flush();
-    }
-  }
-  if (when.keepForNext(step, state.time)) blend_.keep(rootValues(state));
+  records_.offer(step, state.time, state.dt, last, [&] { return rootValues(state); },
+                 [&](const RecordSchedule::Due& due, const std::vector<double>& blended, const std::vector<double>&) {
+                   if (!recorder_) return;  // not rank 0
+                   recorder_->append(step, due.time, blended);
+                   if (last) recorder_->flush();
+                 });
 }
 
 void StationModule::resumeOutput(const StepState& state, long step) {
-  if (schedule(state.dt).keepForNext(step, state.time)) blend_.keep(rootValues(state));
+  records_.resume(step, state.time, state.dt, [&] { return rootValues(state); });
 }
 
 void StationModule::flushOutput() {

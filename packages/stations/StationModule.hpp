@@ -12,7 +12,6 @@
 #include "fracas/stations/StationRecorder.hpp"
 
 #include <memory>
-#include <optional>
 
 namespace fracas::stations {
 
@@ -44,9 +43,6 @@ class StationModule : public Module {
   std::vector<double> rootValues(const StepState& state) const;
 
  private:
-  const RecordSchedule& schedule(double dt);
-
-  double interval_;
   std::vector<BodyStation> body_;
   std::vector<FaultStation> fault_;
   const elasticity::ElasticityModule* elasticity_;
@@ -54,8 +50,7 @@ class StationModule : public Module {
   // Per body station: the owned index of each corner node (-1: another rank's) and the local element if owned.
   std::vector<std::array<int, 3>> ownedCorner_;
   std::vector<int> ownedElement_;
-  std::optional<RecordSchedule> schedule_;
-  SeriesBlend blend_;
+  TimedRecords records_;  // no interval: every step
   std::unique_ptr<StationRecorder> recorder_;
 };
 

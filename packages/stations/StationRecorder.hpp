@@ -23,14 +23,12 @@ struct StationLayout {
   std::array<double, 3> weights{};
   std::string faultName;
   double along = 0.0, offset = 0.0;
-
-  int numValues() const { return fault ? 4 : 7; }  // the columns of one record
 };
 
 class StationRecorder {
  public:
   StationRecorder(std::string file, std::vector<StationLayout> stations, long resumeAfterStep);
-  // values: each station's numValues() in turn (body: ux, uy, vx, vy, sxx, syy, sxy; fault: slip, slip rate,
+  // values: each station's in turn (body: ux, uy, vx, vy, sxx, syy, sxy; fault: slip, slip rate,
   // shear traction, normal traction). Records are kept in memory and written by `flush` or when SeriesFlushPolicy
   // says so.
   void append(long step, double time, const std::vector<double>& values);

@@ -4,6 +4,8 @@
 // around it, blended linearly (SeriesBlend); one within a millionth of a step of a step's time is that step's.
 // T <= 0 (or T below the step): every `fallbackSteps` steps, at the steps' own times. The run's last step is always
 // recorded. The schedule holds no state, so a restarted run asks it the same questions and gets the same answers.
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace fracas {
@@ -21,8 +23,6 @@ class RecordSchedule {
   Due due(long step, double time, bool last) const;
   // True when a record time falls strictly inside the step after this one: keep this step's state for the blend.
   bool keepForNext(long step, double time) const;
-
-  bool everyFewSteps() const { return steps_ > 0; }
 
  private:
   long recordIndex(double time) const;  // k of the latest record time at or before `time`
@@ -42,6 +42,42 @@ class SeriesBlend {
  private:
   std::vector<double> before_;
   bool kept_ = false;
+};
+
+// A series written at its record times: its schedule (made at the first step, when dt is known), the state kept
+// from the step before a record time, and the blend. The module calls `offer` after every step and `resume` after
+// a restart. `read()` (collective) returns the values to record (rank 0's gathered ones; empty elsewhere);
+// `write(due, blended, current)` writes one record, `current` being the unblended values of the step just taken
+// (for what must not be blended: event times).
+class TimedRecords {
+ public:
+  TimedRecords(double interval, long fallbackSteps) : interval_(interval), fallbackSteps_(fallbackSteps) {}
+
+  template <class Read, class Write>
+  void offer(long step, double time, double dt, bool last, Read&& read, Write&& write) {
+    const RecordSchedule& when = schedule(dt);
+    const RecordSchedule::Due due = when.due(step, time, last);
+    if (due.record) {
+      std::vector<double> current = read();
+      write(due, blend_.blend(current, due.weight), current);
+    }
+    if (when.keepForNext(step, time)) blend_.keep(read());
+  }
+  template <class Read>
+  void resume(long step, double time, double dt, Read&& read) {
+    if (schedule(dt).keepForNext(step, time)) blend_.keep(read());
+  }
+
+ private:
+  const RecordSchedule& schedule(double dt) {
+    if (!schedule_) schedule_.emplace(interval_, dt, fallbackSteps_);
+    return *schedule_;
+  }
+
+  double interval_;
+  long fallbackSteps_;
+  std::optional<RecordSchedule> schedule_;
+  SeriesBlend blend_;
 };
 
 }  // namespace fracas

@@ -43,6 +43,25 @@ def scene_text(name):
         return f.read()
 
 
+def input_scene(name):
+    """The text of input/<name>.xml, the project's own scenes."""
+    with open(os.path.join(HERE, "..", "..", "input", name + ".xml")) as f:
+        return f.read()
+
+
+def quick_planar_fault(end_time, fault_interval):
+    """input/planar_s1.0_quick.xml shortened to `end_time`, its fault recorded every `fault_interval` s, quiet."""
+    text = input_scene("planar_s1.0_quick")
+    for old, new in (('name="End time" type="double" value="7.0"', f'name="End time" type="double" value="{end_time}"'),
+                     ('name="Output interval" type="double" value="0.02"',
+                      f'name="Output interval" type="double" value="{fault_interval}"'),
+                     ('<ParameterList name="Output">', '<ParameterList name="Run"><Parameter name="Quiet" type="bool" '
+                      'value="true"/></ParameterList><ParameterList name="Output">')):
+        assert old in text, old
+        text = text.replace(old, new)
+    return text
+
+
 def write_scene(directory, name, text):
     path = os.path.join(directory, name)
     with open(path, "w") as f:

@@ -9,7 +9,6 @@ import numpy as np
 
 import harness
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def features(interval, energy_interval=None):
@@ -25,18 +24,6 @@ def energy_rows(path):
     with open(path) as f:
         header = f.readline().strip().split(",")
     return header, np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-
-
-def planar_fault(fault_interval):
-    with open(os.path.join(ROOT, "input", "planar_s1.0_quick.xml")) as f:
-        text = f.read()
-    text = text.replace('<Parameter name="End time" type="double" value="7.0"/>',
-                        '<Parameter name="End time" type="double" value="1.5"/>')
-    text = text.replace('<Parameter name="Output interval" type="double" value="0.02"/>',
-                        f'<Parameter name="Output interval" type="double" value="{fault_interval}"/>')
-    return text.replace('<ParameterList name="Output">',
-                        '<ParameterList name="Run"><Parameter name="Quiet" type="bool" value="true"/></ParameterList>'
-                        '<ParameterList name="Output">')
 
 
 def interpolated(times, values, t):
@@ -108,8 +95,8 @@ class OutputTimes(harness.WorkDirTest):
             self.assertEqual(f.read(), g.read())
 
     def test_fault_records_at_exact_times(self):
-        every, _, _ = self.run_scene("every", planar_fault(1e-9))
-        asked, _, _ = self.run_scene("asked", planar_fault(0.0173))
+        every, _, _ = self.run_scene("every", harness.quick_planar_fault(1.5, 1e-9))
+        asked, _, _ = self.run_scene("asked", harness.quick_planar_fault(1.5, 0.0173))
         with h5py.File(os.path.join(every, "results", "planar_s1.0_quick", "faults.h5")) as f:
             ref_time = np.array(f["fault/time"])
             ref = {k: np.array(f["fault/" + k]) for k in ("slip", "slip_rate", "shear_traction", "normal_traction")}

@@ -62,12 +62,7 @@ def strip_scene(component, extra_stations=""):
 
 
 def planar_with_fault_stations(interval):
-    with open(os.path.join(ROOT, "input", "planar_s1.0_quick.xml")) as f:
-        text = f.read()
-    text = text.replace('<Parameter name="End time" type="double" value="7.0"/>',
-                        '<Parameter name="End time" type="double" value="1.5"/>')
-    text = text.replace('<Parameter name="Output interval" type="double" value="0.02"/>',
-                        f'<Parameter name="Output interval" type="double" value="{interval}"/>')
+    text = harness.quick_planar_fault(1.5, interval)
     stations = f"""<ParameterList name="Stations">
     <Parameter name="Interval" type="double" value="{interval}"/>
     <ParameterList name="Fault points"><ParameterList name="fault">
@@ -77,7 +72,6 @@ def planar_with_fault_stations(interval):
     </ParameterList></ParameterList>
     <ParameterList name="Points"><Parameter name="body030" type="Array(double)" value="{{1000, 3000}}"/></ParameterList>
   </ParameterList>
-  <ParameterList name="Run"><Parameter name="Quiet" type="bool" value="true"/></ParameterList>
   <ParameterList name="Output">"""
     return text.replace('<ParameterList name="Output">', stations)
 

@@ -187,8 +187,16 @@ class Driver(harness.WorkDirTest):
         with open(os.path.join(directory, "table.json")) as f:
             rows = json.load(f)
         for k, r in enumerate(rows):
+            # The weakened length per km, summed here from the case's own files.
             results = study_metrics.results_directory(os.path.join(directory, f"case_{k}"))
-            self.assertEqual(r["weakened length per km"], study_metrics.evaluate("weakened length per km", results, R0))
+            with h5py.File(os.path.join(results, "traces.h5"), "r") as f:
+                ends = np.array(f["points"]).reshape(-1, 2, 2)
+                weakened = np.array(f["weakening_time"]).reshape(-1) >= 0
+            with h5py.File(os.path.join(results, "faults.h5"), "r") as f:
+                nodes = np.array(f["fault/nodes"])
+            length = np.sum(np.hypot(*(ends[:, 1] - ends[:, 0]).T)[weakened])
+            fault_km = np.sum(np.hypot(np.diff(nodes[:, 0]), np.diff(nodes[:, 1]))) / 1000.0
+            self.assertAlmostEqual(r["weakened length per km"], length / fault_km, places=9)
             self.assertIsInstance(r["delay at 3 R0"], float)
 
     def test_an_unknown_metric_fails_before_any_run(self):

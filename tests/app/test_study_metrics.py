@@ -7,7 +7,6 @@ import json
 import math
 import os
 import sys
-import tempfile
 import unittest
 
 import h5py
@@ -18,6 +17,7 @@ REPO = os.path.join(HERE, "..", "..")
 sys.path.insert(0, os.path.join(REPO, "scripts"))
 import study  # noqa: E402
 import accuracy_map  # noqa: E402
+import harness  # noqa: E402
 import study_metrics as sm  # noqa: E402
 
 ENERGY_COLUMNS = ["time", "step", "kinetic", "strain", "stiffness damping", "boundary load work",
@@ -74,14 +74,7 @@ def write_traces(directory, midpoints, damage_type=None, weakened=None):
         f["damage_type"] = (np.zeros(n) if damage_type is None else np.asarray(damage_type, float)).reshape(-1, 1)
 
 
-class Work(unittest.TestCase):
-    def setUp(self):
-        self._tmp = tempfile.TemporaryDirectory(prefix="fracas-metrics-")
-        self.work = self._tmp.name
-
-    def tearDown(self):
-        self._tmp.cleanup()
-
+class Work(harness.WorkDirTest):
     def folder(self, name):
         path = os.path.join(self.work, name)
         os.makedirs(path, exist_ok=True)

@@ -18,6 +18,16 @@ A study file is Teuchos XML like a scene (docs/studies.md has the reference):
           <Parameter name="Path" type="string" value="Mesh->Fine element size"/>
           <Parameter name="Values" type="Array(double)" value="{230, 115}"/>
         </ParameterList>
+        <ParameterList name="penalty">       (a zipped group: its sweeps, of one length, change together,
+          <ParameterList name="factor">        so it adds the 2 pairs (100, 0.7) and (1000, 0.5), not 4)
+            <Parameter name="Path" type="string" value="Damage Zone->Interface Law->Penalty factor"/>
+            <Parameter name="Values" type="Array(double)" value="{100, 1000}"/>
+          </ParameterList>
+          <ParameterList name="safety">
+            <Parameter name="Path" type="string" value="Time->Safety factor"/>
+            <Parameter name="Values" type="Array(double)" value="{0.7, 0.5}"/>
+          </ParameterList>
+        </ParameterList>
       </ParameterList>
       <ParameterList name="Set">               (optional: the same change in every case)
         <Parameter name="Time->End time" type="double" value="3"/>
@@ -206,8 +216,9 @@ class Study:
         generator = _child(root, "ParameterList", GENERATOR)
         has_base = _child(root, "Parameter", BASE_SCENE) is not None
         sweeps = _child(root, "ParameterList", "Sweeps")
-        base_sweeps = [s for s in (sweeps.findall("ParameterList") if sweeps is not None else [])
-                       if _same_path(_value(s, "Path"), BASE_SCENE)]
+        groups = sweeps.findall("ParameterList") if sweeps is not None else []
+        base_sweeps = [s for g in groups for s in ([g] + g.findall("ParameterList"))
+                       if _same_path(_value(s, "Path", ""), BASE_SCENE)]
         if [generator is not None, has_base, bool(base_sweeps)].count(True) != 1 or len(base_sweeps) > 1:
             raise StudyError("the study needs one of a 'Base scene', a 'Generator' or a sweep of 'Base scene'")
         self.base, self.generator, self._generated = None, None, {}
@@ -219,15 +230,21 @@ class Study:
         else:
             for value in _value(base_sweeps[0], "Values"):
                 self.scene_file(value)  # each must exist
-        self.sweeps = []
-        for sweep in (sweeps.findall("ParameterList") if sweeps is not None else []):
-            values = _value(sweep, "Values")
-            kind = _child(sweep, "Parameter", "Values").get("type")
-            self.sweeps.append((sweep.get("name"), _value(sweep, "Path"), values,
-                                {"Array(double)": "double", "Array(int)": "int"}.get(kind, "string")))
-            if generator_option(self.sweeps[-1][1]) and self.generator is None:
-                raise StudyError(f"the sweep '{sweep.get('name')}' sets a generator option, but the study has "
-                                 "a Base scene, not a Generator")
+        # self.sweeps: every swept parameter, flat; self.factors: the indices into it of each factor of the
+        # product (one sweep, or a zipped group whose members change together).
+        self.sweeps, self.factors = [], []
+        for sweep in groups:
+            members = [sweep] if _child(sweep, "Parameter", "Path") is not None else sweep.findall("ParameterList")
+            if not members:
+                raise StudyError(f"the sweep '{sweep.get('name')}' needs a Path and Values, or sublists that do "
+                                 "(a zipped group)")
+            self.factors.append(list(range(len(self.sweeps), len(self.sweeps) + len(members))))
+            for member in members:
+                self.sweeps.append(self._sweep(member))
+            lengths = {len(self.sweeps[i][2]) for i in self.factors[-1]}
+            if len(lengths) > 1:
+                raise StudyError(f"the zipped group '{sweep.get('name')}' has sweeps of different lengths "
+                                 f"({', '.join(f'{self.sweeps[i][0]}: {len(self.sweeps[i][2])}' for i in self.factors[-1])})")
         self.fixed = _set_list(root, "Set")
         metrics = _value(root, "Metrics", "")
         self.metrics = [m.strip() for m in metrics.split(",") if m.strip()]
@@ -251,6 +268,19 @@ class Study:
         self.threads = _value(run, "Threads", 1)
         self.directory = os.path.join(here, _value(run, "Directory", "studies"), self.name)
 
+    def _sweep(self, sweep):
+        """(name, path, values, kind) of one sweep sublist."""
+        if _child(sweep, "Parameter", "Path") is None or _child(sweep, "Parameter", "Values") is None:
+            raise StudyError(f"the sweep '{sweep.get('name')}' needs a Path and Values")
+        values = _value(sweep, "Values")
+        kind = _child(sweep, "Parameter", "Values").get("type")
+        entry = (sweep.get("name"), _value(sweep, "Path"), values if isinstance(values, list) else [values],
+                 {"Array(double)": "double", "Array(int)": "int"}.get(kind, "string"))
+        if generator_option(entry[1]) and self.generator is None:
+            raise StudyError(f"the sweep '{entry[0]}' sets a generator option, but the study has a Base scene, "
+                             "not a Generator")
+        return entry
+
     def scene_file(self, name):
         """A scene file named in the study, relative to it; StudyError where it does not exist."""
         path = os.path.normpath(os.path.join(self.here, name))
@@ -268,9 +298,12 @@ class Study:
         return ET.parse(self.base).getroot()
 
     def cases(self):
-        """Every combination of the sweeps' values: a list of {sweep name: value}."""
-        names = [s[0] for s in self.sweeps]
-        return [dict(zip(names, combo)) for combo in itertools.product(*[s[2] for s in self.sweeps])]
+        """Every combination of the factors' values (a zipped group's members take their k-th values together):
+        a list of {sweep name: value}, the first factor outermost."""
+        cases = []
+        for combo in itertools.product(*[range(len(self.sweeps[f[0]][2])) for f in self.factors]):
+            cases.append({self.sweeps[i][0]: self.sweeps[i][2][k] for f, k in zip(self.factors, combo) for i in f})
+        return cases
 
     def scene_text(self, case, reference=False):
         """The case's scene; with `reference`, the scene of its reference run (the Reference's removals and

@@ -80,9 +80,21 @@ def _xml_value(value):
     return "string", str(value)
 
 
+def _sweep_xml(name, path, values, indent):
+    """One sweep's sublist; with `path` None, `values` are the (name, path, values) of a zipped group."""
+    if path is None:
+        inner = [line for member in values for line in _sweep_xml(*member, indent=indent + "  ")]
+        return [f'{indent}<ParameterList name="{name}">'] + inner + [f"{indent}</ParameterList>"]
+    kind = _xml_value(values[0])[0]
+    array = {"int": "Array(int)", "double": "Array(double)"}.get(kind, "Array(string)")
+    text = ", ".join(_xml_value(v)[1] for v in values)
+    return [f'{indent}<ParameterList name="{name}">', f'{indent}  <Parameter name="Path" type="string" value="{path}"/>',
+            f'{indent}  <Parameter name="Values" type="{array}" value="{{{text}}}"/>', f"{indent}</ParameterList>"]
+
+
 def study_xml(name, sweeps, metrics, base=None, generator=None, sets=(), remove=(), run=None):
     """The text of a study file (docs/studies.md): `sweeps` as (name, path, values) with the Array type from the
-    values (strings and bools: Array(string)), `metrics` one comma-separated string, the scene from `base` (a
+    values (strings and bools: Array(string)), or (name, None, [(name, path, values), ...]) for a zipped group, `metrics` one comma-separated string, the scene from `base` (a
     path) or `generator` (fault_geometry.py's arguments) or neither (a sweep of Base scene), `sets` as (path,
     value), `remove` the Reference's removals, `run` the Run list's {parameter: value}."""
     lines = ['<ParameterList name="Study">', f'  <Parameter name="Name" type="string" value="{name}"/>']
@@ -92,12 +104,8 @@ def study_xml(name, sweeps, metrics, base=None, generator=None, sets=(), remove=
         lines += ['  <ParameterList name="Generator">',
                   f'    <Parameter name="Arguments" type="string" value="{generator}"/>', "  </ParameterList>"]
     lines.append('  <ParameterList name="Sweeps">')
-    for sweep, path, values in sweeps:
-        kind = _xml_value(values[0])[0]
-        array = {"int": "Array(int)", "double": "Array(double)"}.get(kind, "Array(string)")
-        text = ", ".join(_xml_value(v)[1] for v in values)
-        lines += [f'    <ParameterList name="{sweep}">', f'      <Parameter name="Path" type="string" value="{path}"/>',
-                  f'      <Parameter name="Values" type="{array}" value="{{{text}}}"/>', "    </ParameterList>"]
+    for sweep in sweeps:
+        lines += _sweep_xml(*sweep, indent="    ")
     lines.append("  </ParameterList>")
     if sets:
         lines.append('  <ParameterList name="Set">')

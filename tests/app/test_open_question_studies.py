@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""One tiny case of each study of the paper's open questions (input/studies/kink_angle.xml and kink_angle_depth.xml,
-stepover_jump.xml, rough_ensemble.xml; docs/open-questions.md), run end to end through scripts/study.py: the study's
+"""One tiny case of each study of the paper's open questions (input/studies/kink_angle*.xml, stepover_jump*.xml,
+rough_ensemble*.xml: STUDY_NAMES; docs/open-questions.md), run end to end through scripts/study.py: the study's
 first case (the first value of every sweep) on a coarse mesh for a short time, so that what the full study will do
 (generate the scene, run it, evaluate every metric, write the table) is exercised in seconds. A metric that does not
 apply to so short a run (no bend reached yet) must be None with its reason in case.json, never an error.
@@ -78,6 +78,22 @@ class OpenQuestionStudies(harness.WorkDirTest):
         self.assertIs(row["ruptures whole fault"], False)
         self.assertIsInstance(row["rupture extent in R0"], float)
 
+    def test_every_other_study(self):
+        # The finer sweeps, realizations, resolved and longer runs of the same questions: each study file's
+        # first case runs and gives every metric or a reason (the stepover_jump_resolved one through its zipped
+        # group of sweeps).
+        files = [f[:-4] for f in os.listdir(STUDIES) if f.endswith(".xml")
+                 and "Open question" in open(os.path.join(STUDIES, f)).read(400)]
+        self.assertEqual(sorted(files), sorted(STUDY_NAMES))
+        for name in sorted(set(STUDY_NAMES) - {"kink_angle", "kink_angle_depth", "stepover_jump", "rough_ensemble"}):
+            with self.subTest(study=name):
+                self.run_tiny(name)
+
+
+# Every study file of docs/open-questions.md.
+STUDY_NAMES = ["kink_angle", "kink_angle_fine_elastic", "kink_angle_fine_damage", "kink_angle_critical_realizations",
+               "kink_angle_depth", "kink_angle_depth_scaled", "stepover_jump", "stepover_jump_realizations",
+               "stepover_jump_resolved", "rough_ensemble", "rough_ensemble_resolved", "rough_ensemble_long"]
 
 # Metrics that are None by definition where the run gives them nothing to measure (no jump: no delay; no
 # broken trace at the kink: no branch angle), without a MetricError.

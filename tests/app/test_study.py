@@ -277,6 +277,27 @@ class GeneratedGeometry(harness.WorkDirTest):
         self.assertEqual(result.returncode, 2)
         self.assertIn("one of a 'Base scene', a 'Generator' or a sweep of 'Base scene'", result.stderr)
 
+    def test_a_zipped_group_pairs_its_values(self):
+        # Two (bend, angle) cells zipped, times damage on and off, times the two realizations: 8 cases, not 16.
+        cell = ("cell", None, [("bend", "Generator->bend", [4000.0, 6000.0]),
+                               ("alpha", "Generator->alpha", [10.0, -12.5])])
+        text = kink_study(sweeps=[cell, ("damage", "Generator->damage", [True, False])],
+                          generator="kink -quick")
+        result, _ = self.scenes(text)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        paths = result.stdout.split()
+        self.assertEqual(len(paths), 8)
+        cases = [(bend, alpha) for bend, alpha in ((4000.0, 10.0), (6000.0, -12.5)) for _ in range(4)]
+        for path, (bend, alpha) in zip(paths, cases):
+            points = scene_value(ET.parse(path).getroot(), "Mesh->Lines->fault->Points")
+            self.assertAlmostEqual(points[4], bend * math.cos(math.radians(alpha)), delta=1e-3)
+            self.assertAlmostEqual(points[5], bend * math.sin(math.radians(alpha)), delta=1e-3)
+        # Members of one group must have one length.
+        uneven = ("cell", None, [("bend", "Generator->bend", [4000.0, 6000.0]), ("alpha", "Generator->alpha", [10.0])])
+        result, _ = self.scenes(kink_study(sweeps=[uneven], generator="kink -quick"))
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("the zipped group 'cell' has sweeps of different lengths (bend: 2, alpha: 1)", result.stderr)
+
     def test_a_generator_option_needs_a_generator(self):
         text = kink_study(base=os.path.join(INPUT, "planar_s1.0_quick.xml"))
         result, _ = self.scenes(text)

@@ -116,6 +116,21 @@ def jump_measure(first_along, first_rupture, second_rupture, end_of_first):
     return jumped, (float(t2[t2 >= 0].min()) - reached) if jumped else math.nan
 
 
+def tip_side_share(midpoints, tip, direction, towards, radius):
+    """Of the points (midpoints: M x 2, e.g. weakened traces) within `radius` of a fault's `tip`, the share on the
+    side of the point `towards` (e.g. a step-over's second fault) against the fault's line through the tip along
+    `direction`, and their count.  Returns (share, count); share is nan when no point lies within the radius."""
+    p = np.asarray(midpoints, float).reshape(-1, 2) - np.asarray(tip, float)
+    d = np.asarray(direction, float) / np.hypot(*direction)
+    near = np.hypot(p[:, 0], p[:, 1]) <= radius
+    side = np.sign(d[0] * (towards[1] - tip[1]) - d[1] * (towards[0] - tip[0]))
+    if side == 0:
+        raise ValueError("the point `towards` lies on the fault's line: it has no side")
+    on_side = np.sign(d[0] * p[:, 1] - d[1] * p[:, 0]) == side
+    count = int(near.sum())
+    return (float((near & on_side).sum() / count) if count else math.nan), count
+
+
 # --- residual stress and damage along a rough fault --------------------------------------------------------------
 
 def local_geometry(nodes):

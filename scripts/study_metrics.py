@@ -37,6 +37,10 @@
                                  is f_d by the friction law, so the stresses carry what differs along the fault)
     stopped share, opened share  the share of the ruptured points that have stopped sliding at the end, and of
                                  those that are open there (sigma_n >= 0)
+    median slip rate at end      the median |slip rate| of the ruptured points in the last record (m/s): how far
+                                 the fault is from a residual state
+    tip damage towards step      of the weakened traces within 4 R0 of a step-over's first fault's tip (its end
+                                 nearer the second fault), the share on the second fault's side of its line
     prestress shear std, ... slope correlation; prestress normal std, ... slope correlation
                                  the same statistics of the first record (t = 0) on the same points: what the
                                  geometry alone gives, to compare the residual ones with
@@ -72,11 +76,13 @@ FIXED = ("front transition", "handover", "weakened per km", "broken per km", "we
          "ruptures whole fault", "rupture extent in R0", "residual ratio mean", "residual ratio std",
          "residual ratio slope correlation", "residual shear mean", "residual shear std",
          "residual shear slope correlation", "residual normal mean", "residual normal std",
-         "residual normal slope correlation", "stopped share", "opened share", "prestress shear std",
+         "residual normal slope correlation", "stopped share", "opened share", "median slip rate at end",
+         "tip damage towards step", "prestress shear std",
          "prestress shear slope correlation", "prestress normal std", "prestress normal slope correlation",
          "weakened per km against slope", "zone width against slope")
 WINDOW_R0 = 2.0  # the zone width profile's window along the fault, in R0
 BRANCH_REACH_R0 = 0.5  # a branch starts within this distance of the kink
+TIP_REACH_R0 = 4.0  # the tip damage of a step-over: weakened traces within this distance of the first fault's tip
 SLOPE_EDGES_DEG = [-8.0, -4.0, -2.0, -1.0, 0.0, 1.0, 2.0, 4.0, 8.0]  # the bins of the slope metrics
 
 
@@ -453,14 +459,16 @@ def slip_beyond_times(time, slip, level):
     return out
 
 
-def step_jump(results):
-    """(jumps, delay) of fault_metrics.jump_measure for a step-over. A fault counts as ruptured where its slip
+def stepover_faults(results, metric):
+    """(first, second, end) of a step-over: the two faults' nodes (x, y, along), rupture times and the times
+    their slip passed D_c ("beyond", -1: never), the first being the one whose slip passed D_c first, and the
+    index of the first fault's end nearer the second fault's points. A fault counts as ruptured where its slip
     exceeds its D_c (Faults-><name>->Dc of the case's scene): the passing waves push the slip rate of the second
-    fault past faults.h5's 1 mm/s rupture threshold without any rupture (docs/stepover.md). The first fault is
-    the one that ruptured first; its arrival at its end nearer the second fault is its rupture time there."""
+    fault past faults.h5's 1 mm/s rupture threshold without any rupture (docs/stepover.md). None for first and
+    second where neither fault's slip has passed D_c."""
     names = ra.fault_names(results)
     if len(names) != 2:
-        raise MetricError(f"'jumps step' is for two faults; faults.h5 has {names}")
+        raise MetricError(f"'{metric}' is for two faults; faults.h5 has {names}")
     faults = []
     with h5py.File(os.path.join(results, "faults.h5"), "r") as f:
         for n in names:
@@ -472,14 +480,42 @@ def step_jump(results):
                            "beyond": slip_beyond_times(np.array(g["time"]), np.array(g["slip"]), dc)})
     first_times = [np.min(g["beyond"][g["beyond"] >= 0]) if (g["beyond"] >= 0).any() else math.inf for g in faults]
     if not np.isfinite(min(first_times)):
-        return False, math.nan  # neither fault has ruptured yet: no jump, and no delay to measure
+        return None, None, None
     first, second = (faults[0], faults[1]) if first_times[0] <= first_times[1] else (faults[1], faults[0])
-    # The first fault's end nearer the second fault's points.
     nodes = first["nodes"]
     ends = [int(np.argmin(nodes[:, 2])), int(np.argmax(nodes[:, 2]))]
     gap = [np.min(np.hypot(*(second["nodes"][:, :2] - nodes[e, :2]).T)) for e in ends]
-    end = ends[int(np.argmin(gap))]
+    return first, second, ends[int(np.argmin(gap))]
+
+
+def step_jump(results):
+    """(jumps, delay) of fault_metrics.jump_measure for a step-over (the faults of stepover_faults): the first
+    fault's arrival at its end nearer the second fault is its rupture time there."""
+    first, second, end = stepover_faults(results, "jumps step")
+    if first is None:
+        return False, math.nan  # neither fault has ruptured yet: no jump, and no delay to measure
+    nodes = first["nodes"]
     return fm.jump_measure(nodes[:, 2], first["t"], second["beyond"], nodes[end, 2])
+
+
+def tip_damage_towards_step(results, R0):
+    """fault_metrics.tip_side_share of the weakened traces within TIP_REACH_R0 of the first fault's end nearer
+    the second fault (stepover_faults), towards the second fault's middle."""
+    metric = "tip damage towards step"
+    first, second, end = stepover_faults(results, metric)
+    if first is None:
+        raise MetricError(f"neither fault of {results} has slipped past its D_c: no first fault, no tip")
+    traces_file(results, metric)
+    traces = fm.read_traces(results)
+    weakened = traces["weakening_time"] >= 0
+    midpoints = traces["points"].reshape(-1, 2, 2).mean(axis=1)[weakened]
+    nodes = first["nodes"]
+    other = int(np.argmax(nodes[:, 2])) if end == int(np.argmin(nodes[:, 2])) else int(np.argmin(nodes[:, 2]))
+    tip, middle = nodes[end, :2], second["nodes"][:, :2].mean(axis=0)
+    share, count = fm.tip_side_share(midpoints, tip, tip - nodes[other, :2], middle, TIP_REACH_R0 * R0)
+    if count == 0:
+        raise MetricError(f"no weakened trace of {results} lies within {TIP_REACH_R0} R0 of the first fault's tip")
+    return share
 
 
 def slope_bins(results, which):
@@ -534,6 +570,8 @@ def evaluate(metric, results, R0, reference=None):
         if kind == "branch length in R0":
             return branch["length_m"] / R0
         return _finite(branch["angle_deg"] if kind == "branch angle" else branch["conjugate_deg"])
+    if kind == "tip damage towards step":
+        return tip_damage_towards_step(results, R0)
     if kind in ("jumps step", "jump delay"):
         jumps, delay = step_jump(results)
         return jumps if kind == "jumps step" else _finite(delay)
@@ -541,16 +579,19 @@ def evaluate(metric, results, R0, reference=None):
         fault = single_fault(results, kind)
         low, high, whole = fm.arrest_position(fault.s, fault.rupture_time)
         return whole if kind == "ruptures whole fault" else _finite((high - low) / R0)
-    if kind.startswith(("residual", "prestress")) or kind in ("stopped share", "opened share"):
+    if kind.startswith(("residual", "prestress")) or kind in ("stopped share", "opened share",
+                                                               "median slip rate at end"):
         name = single_fault(results, kind).name
         final = fm.read_fault_record(results, name)
         slope, _ = fm.local_geometry(final["nodes"])
         ruptured = final["rupture_time"] >= 0
         # Residual: what a point holds once it has stopped; one still sliding sits at f_d by construction.
         stopped = ruptured & (np.abs(final["slip_rate"]) < final["threshold"])
-        if kind in ("stopped share", "opened share"):
+        if kind in ("stopped share", "opened share", "median slip rate at end"):
             if not ruptured.any():
                 raise MetricError(f"no point of {results} ruptured")
+            if kind == "median slip rate at end":
+                return float(np.median(np.abs(final["slip_rate"][ruptured])))
             counted = stopped if kind == "stopped share" else ruptured & (final["normal"] >= 0)
             return float(counted.sum() / ruptured.sum())
         quantity, statistic = kind.split()[1], "_".join(kind.split()[2:])

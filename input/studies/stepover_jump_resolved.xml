@@ -37,7 +37,7 @@
   <ParameterList name="Set">
     <Parameter name="Output->Interval" type="double" value="10"/>
   </ParameterList>
-  <Parameter name="Metrics" type="string" value="jumps step, jump delay, weakened length per km"/>
+  <Parameter name="Metrics" type="string" value="jumps step, jump delay, weakened length per km, tip damage towards step"/>
   <ParameterList name="Run">
     <Parameter name="Parallel cases" type="int" value="1"/>
     <Parameter name="Directory" type="string" value="../../studies"/>

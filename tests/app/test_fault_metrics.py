@@ -85,6 +85,29 @@ class Jump(unittest.TestCase):
         self.assertTrue(math.isnan(delay))
 
 
+    def test_tip_side_share(self):
+        # A fault along +x ending at (0, 0); the other fault's middle below it. Points within 100 m of the tip:
+        # two below, one above (and one beyond the radius, below): 2/3 towards it.
+        points = [(10.0, -50.0), (-60.0, -20.0), (30.0, 40.0), (150.0, -10.0)]
+        share, count = fm.tip_side_share(points, (0.0, 0.0), (1.0, 0.0), (500.0, -300.0), 100.0)
+        self.assertEqual(count, 3)
+        self.assertAlmostEqual(share, 2.0 / 3.0, places=12)
+        # the fault's direction reversed (its tip the other end of a fault along -x): the sides are the same
+        share, _ = fm.tip_side_share(points, (0.0, 0.0), (-1.0, 0.0), (500.0, -300.0), 100.0)
+        self.assertAlmostEqual(share, 2.0 / 3.0, places=12)
+        # a tilted fault: the same geometry rotated by 30 degrees
+        c, s = math.cos(math.radians(30.0)), math.sin(math.radians(30.0))
+        turn = lambda p: (c * p[0] - s * p[1], s * p[0] + c * p[1])  # noqa: E731
+        share, _ = fm.tip_side_share([turn(p) for p in points], (0.0, 0.0), turn((1.0, 0.0)), turn((500.0, -300.0)),
+                                     100.0)
+        self.assertAlmostEqual(share, 2.0 / 3.0, places=12)
+        share, count = fm.tip_side_share(points, (0.0, 0.0), (1.0, 0.0), (500.0, -300.0), 1.0)
+        self.assertEqual(count, 0)
+        self.assertTrue(math.isnan(share))
+        with self.assertRaises(ValueError):
+            fm.tip_side_share(points, (0.0, 0.0), (1.0, 0.0), (500.0, 0.0), 100.0)
+
+
 class RoughFault(unittest.TestCase):
     def profile(self):
         s = np.linspace(0.0, 10000.0, 1001)

@@ -475,6 +475,24 @@ class StepJump(Work):
         self.assertIsNone(sm.evaluate("jump delay", run, 1000.0))
 
 
+    def test_tip_damage_towards_the_step(self):
+        # The step lies at y = -600 beyond the main fault's +x tip (5000, 0). Within 4 R0 = 4000 m of the tip: 3
+        # traces below the main fault's line (towards the step), 1 above; the ones far from the tip (around x =
+        # -4000, and at 12000) do not count, nor does an interface that never weakened.
+        run = self.case(lambda x: 5000.0 / 3000.0 + 0.4 + abs(x - 4000.0) / 3000.0)
+        near = [(5500.0, -300.0), (4000.0, -1000.0), (7000.0, -2500.0), (6000.0, 800.0)]
+        far = [(-4000.0, -200.0), (-4000.0, 300.0), (-4500.0, 300.0), (12000.0, 200.0)]
+        write_traces(run, near + far + [(5200.0, 400.0)], weakened=[True] * 8 + [False])
+        self.assertAlmostEqual(sm.evaluate("tip damage towards step", run, 1000.0), 0.75, places=12)
+        # the same traces mirrored to the other side: the share of the other side
+        write_traces(run, [(x, -y) for x, y in near + far])
+        self.assertAlmostEqual(sm.evaluate("tip damage towards step", run, 1000.0), 0.25, places=12)
+        # nothing weakened near the tip: no share, with a reason
+        write_traces(run, far)
+        with self.assertRaisesRegex(sm.MetricError, "within 4.0 R0 of the first fault's tip"):
+            sm.evaluate("tip damage towards step", run, 1000.0)
+
+
 class RoughFault(Work):
     R0 = 1000.0
     A, WAVELENGTH = 50.0, 4000.0  # y = A sin(2 pi x / wavelength): slopes up to 4.5 deg
@@ -538,6 +556,11 @@ class RoughFault(Work):
         self.assertIsNone(sm.evaluate("residual normal slope correlation", run, self.R0))  # no spread: none
         self.assertAlmostEqual(sm.evaluate("stopped share", run, self.R0), np.mean(x <= 0.0), places=12)
         self.assertEqual(sm.evaluate("opened share", run, self.R0), 0.0)  # compressed everywhere
+        # 1 m/s on x > 0 (400 of the 801 points), 0 elsewhere: the median of the ruptured points' rates is 0;
+        # sliding on x > -5000 (600 of them) it is 1 m/s
+        self.assertEqual(sm.evaluate("median slip rate at end", run, self.R0), 0.0)
+        run, _ = self.case(sliding=lambda x: x > -5000.0)
+        self.assertEqual(sm.evaluate("median slip rate at end", run, self.R0), 1.0)
         # only the first half ruptured (x > 6000 never did): the share is of the ruptured points
         run, _ = self.case(stop=6000.0, sliding=lambda x: x > 0.0)
         self.assertAlmostEqual(sm.evaluate("stopped share", run, self.R0),

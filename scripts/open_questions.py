@@ -137,6 +137,7 @@ def stepover_table(rows):
 
 ROUGH_COLUMNS = [  # (metric, heading): each cell the mean over the seeds ± their standard deviation
     ("rupture extent in R0", "rupture extent (R0)"),
+    ("median slip rate at end", "median slip rate at the end (m/s)"),
     ("stopped share", "stopped at the end (share of the ruptured points)"),
     ("opened share", "open at the end (share)"),
     ("residual ratio mean", "tau / -sigma_n where stopped: mean"),
@@ -173,7 +174,8 @@ def rough_table(rows):
 
 
 def slope_profile(rows, metric):
-    """{beta: [(slope bin centre, mean over seeds, std, n)]} of a profile metric ([[centre, value], ...])."""
+    """{beta: [(bin centre, mean over seeds, std, n)]} of a profile metric ([[centre, value], ...]) against the
+    slope or the curvature."""
     out = {}
     for beta in sorted({float(r["beta"]) for r in rows}):
         bins = {}
@@ -189,16 +191,17 @@ def rough_figure(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
-    for ax, metric, label in ((axes[0], "weakened per km against slope", "weakened interfaces per km"),
-                              (axes[1], "zone width against slope", "zone width (m)")):
-        for beta, points in slope_profile(rows, metric).items():
-            points = [p for p in points if p[1] is not None]
-            ax.errorbar([p[0] for p in points], [p[1] for p in points], yerr=[p[2] or 0.0 for p in points],
-                        fmt="o-", capsize=3, label=f"beta = {beta:g}")
-        ax.set_xlabel("local slope (deg)")
-        ax.set_ylabel(label)
-        ax.legend()
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7.2))
+    for row, (against, unit) in enumerate((("slope", "local slope (deg)"), ("curvature", "curvature (1/km)"))):
+        for ax, metric, label in ((axes[row, 0], f"weakened per km against {against}", "weakened interfaces per km"),
+                                  (axes[row, 1], f"zone width against {against}", "zone width (m)")):
+            for beta, points in slope_profile(rows, metric).items():
+                points = [p for p in points if p[1] is not None]
+                ax.errorbar([p[0] for p in points], [p[1] for p in points], yerr=[p[2] or 0.0 for p in points],
+                            fmt="o-", capsize=3, label=f"beta = {beta:g}")
+            ax.set_xlabel(unit)
+            ax.set_ylabel(label)
+            ax.legend()
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

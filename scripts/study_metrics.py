@@ -47,6 +47,9 @@
     weakened per km against slope, zone width against slope
                                  the weakened traces per km of fault, and their 90th percentile distance from
                                  it (m), in bins of the fault's local slope (deg): [[bin centre, value], ...]
+    weakened per km against curvature, zone width against curvature
+                                 the same in bins of the fault's curvature (1/km, d slope / d along; positive
+                                 where the fault turns counter-clockwise along its along coordinate)
 """
 import csv
 import math
@@ -79,11 +82,13 @@ FIXED = ("front transition", "handover", "weakened per km", "broken per km", "we
          "residual normal slope correlation", "stopped share", "opened share", "median slip rate at end",
          "tip damage towards step", "prestress shear std",
          "prestress shear slope correlation", "prestress normal std", "prestress normal slope correlation",
-         "weakened per km against slope", "zone width against slope")
+         "weakened per km against slope", "zone width against slope", "weakened per km against curvature",
+         "zone width against curvature")
 WINDOW_R0 = 2.0  # the zone width profile's window along the fault, in R0
 BRANCH_REACH_R0 = 0.5  # a branch starts within this distance of the kink
 TIP_REACH_R0 = 4.0  # the tip damage of a step-over: weakened traces within this distance of the first fault's tip
 SLOPE_EDGES_DEG = [-8.0, -4.0, -2.0, -1.0, 0.0, 1.0, 2.0, 4.0, 8.0]  # the bins of the slope metrics
+CURVATURE_EDGES_PER_KM = [-0.4, -0.2, -0.1, -0.05, 0.0, 0.05, 0.1, 0.2, 0.4]  # and of the curvature ones (1/km)
 
 
 def parse(metric):
@@ -518,19 +523,22 @@ def tip_damage_towards_step(results, R0):
     return share
 
 
-def slope_bins(results, which):
-    """[[bin centre, value], ...] over SLOPE_EDGES_DEG of fault_metrics.damage_against_geometry."""
+def geometry_bins(results, which):
+    """[[bin centre, value], ...] of fault_metrics.damage_against_geometry: over SLOPE_EDGES_DEG of the local
+    slope (deg) for the metrics `... against slope`, over CURVATURE_EDGES_PER_KM of the curvature (1/km) for
+    `... against curvature`."""
     fault = single_fault(results, which)
     traces_file(results, which)
     traces = fm.read_traces(results)
     nodes = np.column_stack([fault.x, fault.y, fault.s])
-    slope, _ = fm.local_geometry(nodes)
+    slope, curvature = fm.local_geometry(nodes)
+    quantity, edges = (slope, SLOPE_EDGES_DEG) if which.endswith("slope") else (curvature * 1e3, CURVATURE_EDGES_PER_KM)
     weakened = traces["weakening_time"] >= 0
     midpoints = traces["points"].reshape(-1, 2, 2).mean(axis=1)[weakened]
-    density, width = fm.damage_against_geometry(midpoints, nodes, slope, SLOPE_EDGES_DEG)
+    density, width = fm.damage_against_geometry(midpoints, nodes, quantity, edges)
     values = density * 1000.0 if which.startswith("weakened") else width
-    centres = 0.5 * (np.array(SLOPE_EDGES_DEG[1:]) + np.array(SLOPE_EDGES_DEG[:-1]))
-    return [[float(c), _finite(float(v))] for c, v in zip(centres, values)]
+    centres = 0.5 * (np.array(edges[1:]) + np.array(edges[:-1]))
+    return [[round(float(c), 9), _finite(float(v))] for c, v in zip(centres, values)]
 
 
 # --- dispatch ----------------------------------------------------------------------------------------------------
@@ -603,8 +611,8 @@ def evaluate(metric, results, R0, reference=None):
                                stopped if quantity == "ratio" else ruptured)
         value = r[f"{quantity}_{statistic}"]
         return _finite(value / 1e6 if quantity != "ratio" and statistic != "slope_correlation" else value)
-    if kind.endswith("against slope"):
-        return slope_bins(results, kind)
+    if kind.endswith(("against slope", "against curvature")):
+        return geometry_bins(results, kind)
     if kind.endswith("length per km"):
         return trace_length_per_km(results, kind.split()[0])
     if kind.endswith("per R0"):

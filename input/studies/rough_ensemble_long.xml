@@ -21,7 +21,7 @@
   <ParameterList name="Set">
     <Parameter name="Output->Interval" type="double" value="40"/>
   </ParameterList>
-  <Parameter name="Metrics" type="string" value="ruptures whole fault, rupture extent in R0, median slip rate at end, stopped share, opened share, residual ratio mean, residual ratio std, residual ratio slope correlation, residual shear mean, residual shear std, residual shear slope correlation, residual normal mean, residual normal std, residual normal slope correlation, prestress shear std, prestress shear slope correlation, prestress normal std, prestress normal slope correlation, weakened per km against slope, zone width against slope, zone width, weakened length per km"/>
+  <Parameter name="Metrics" type="string" value="ruptures whole fault, rupture extent in R0, median slip rate at end, stopped share, opened share, residual ratio mean, residual ratio std, residual ratio slope correlation, residual shear mean, residual shear std, residual shear slope correlation, residual normal mean, residual normal std, residual normal slope correlation, prestress shear std, prestress shear slope correlation, prestress normal std, prestress normal slope correlation, weakened per km against slope, zone width against slope, weakened per km against curvature, zone width against curvature, zone width, weakened length per km"/>
   <ParameterList name="Run">
     <Parameter name="Parallel cases" type="int" value="1"/>
     <Parameter name="Directory" type="string" value="../../studies"/>

@@ -614,6 +614,24 @@ class RoughFault(Work):
             self.assertIn(density[centre], (0.0, None), centre)
         self.assertAlmostEqual(width[3.0], 100.0, delta=2.0)
 
+    def test_damage_in_bins_of_curvature(self):
+        # y = A sin(k x) turns at A k^2 sin(k x) (1/m, small slopes): up to 0.123 per km. Traces 100 m off the
+        # fault only where it turns counter-clockwise by more than 0.105 per km: all in the bin 0.1-0.2 per km.
+        run, _ = self.case()
+        x = np.linspace(-10000.0, 10000.0, 801)
+        k = 2.0 * math.pi / self.WAVELENGTH
+        turn = -self.A * k * k * np.sin(k * x) * 1e3
+        chosen = x[turn > 0.105]
+        mid = np.column_stack([chosen, self.A * np.sin(k * chosen) - 100.0])
+        write_traces(run, mid)
+        density = dict((c, v) for c, v in sm.evaluate("weakened per km against curvature", run, self.R0))
+        width = dict((c, v) for c, v in sm.evaluate("zone width against curvature", run, self.R0))
+        self.assertEqual(sorted(density), [-0.3, -0.15, -0.075, -0.025, 0.025, 0.075, 0.15, 0.3])
+        self.assertGreater(density[0.15], 0.0)
+        for centre in (-0.15, -0.075, -0.025, 0.025, 0.075):
+            self.assertEqual(density[centre], 0.0, centre)
+        self.assertAlmostEqual(width[0.15], 100.0, delta=2.0)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)

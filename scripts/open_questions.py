@@ -135,6 +135,43 @@ def stepover_table(rows):
     return "\n".join(lines)
 
 
+def stepover_figure(rows, path, R0=552.2):
+    """The jump maps of stepover_table as four panels (dilational and compressional, with damage and without):
+    width (in R0) against overlap (in R0), a filled circle coloured by the delay where the rupture jumped, a cross
+    where it did not."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7.2), sharex=True, sharey=True)
+    delays = [float(r["jump delay"]) for r in rows if _number(r.get("jump delay"))]
+    top = max(delays) if delays else 1.0
+    image = None
+    for row, compressional in enumerate((False, True)):
+        for col, damage in enumerate((True, False)):
+            ax = axes[row, col]
+            mine = [r for r in rows if _flag(r.get("compressional")) == compressional and _flag(r.get("damage")) == damage]
+            jumped = [r for r in mine if r.get("jumps step") is True]
+            missed = [r for r in mine if r.get("jumps step") is not True]
+            ax.scatter([float(r["overlap"]) / R0 for r in missed], [float(r["width"]) / R0 for r in missed],
+                       marker="x", color="k")
+            if jumped:
+                image = ax.scatter([float(r["overlap"]) / R0 for r in jumped], [float(r["width"]) / R0 for r in jumped],
+                                   c=[float(r["jump delay"]) if _number(r.get("jump delay")) else top for r in jumped],
+                                   vmin=0.0, vmax=top, s=60, cmap="viridis")
+            ax.set_title(f"{'compressional' if compressional else 'dilational'}, "
+                         f"{'with' if damage else 'without'} damage")
+            ax.set_yscale("log")
+            if row == 1:
+                ax.set_xlabel("overlap (R0)")
+            if col == 0:
+                ax.set_ylabel("width (R0)")
+    fig.suptitle("circle: the rupture jumps (colour: delay), cross: it does not")
+    if image is not None:
+        fig.colorbar(image, ax=axes, label="delay after the first fault's tip (s)")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 ROUGH_COLUMNS = [  # (metric, heading): each cell the mean over the seeds ± their standard deviation
     ("rupture extent in R0", "rupture extent (R0)"),
     ("median slip rate at end", "median slip rate at the end (m/s)"),
@@ -218,8 +255,8 @@ def main(argv=None):
         print(f"open_questions.py: {a.study_dir} has no finished case", file=sys.stderr)
         return 2
     print({"kink": kink_table, "stepover": stepover_table, "rough": rough_table}[a.question](rows))
-    if a.figure and a.question in ("kink", "rough"):
-        (kink_figure if a.question == "kink" else rough_figure)(rows, a.figure)
+    if a.figure:
+        {"kink": kink_figure, "stepover": stepover_figure, "rough": rough_figure}[a.question](rows, a.figure)
     return 0
 
 

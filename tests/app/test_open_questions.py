@@ -54,6 +54,18 @@ class StepoverAndRough(unittest.TestCase):
         self.assertIn("| 1200 | - | - |", table)
         self.assertNotIn("Compressional", table)
 
+    def test_the_jump_figure_takes_jumps_without_a_delay(self):
+        # A jump whose first fault stopped short of its tip has no delay: it is still drawn, not an error.
+        import tempfile
+        rows = [{"width": 600.0, "overlap": 0.0, "compressional": c, "damage": d, "status": "finished",
+                 "jumps step": True, "jump delay": None if c == "true" else 1.5}
+                for c in ("false", "true") for d in ("true", "false")]
+        with tempfile.TemporaryDirectory() as work:
+            path = os.path.join(work, "jumps.png")
+            oq.stepover_figure(rows, path)
+            with open(path, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+
     def test_the_rough_summary_averages_over_seeds(self):
         rows = [{"beta": 0.002, "seed": s, "status": "finished", "ruptures whole fault": s == 1,
                  "rupture extent in R0": 10.0 * s, "residual ratio mean": 0.2 + 0.1 * s, "residual ratio std": 0.05,

@@ -92,9 +92,9 @@ class OpenQuestionStudies(harness.WorkDirTest):
 
 # Every study file of docs/open-questions.md.
 STUDY_NAMES = ["kink_angle", "kink_angle_fine_elastic", "kink_angle_fine_damage", "kink_angle_critical_realizations",
-               "kink_angle_depth", "kink_angle_depth_scaled", "kink_angle_depth_scaled_fine", "stepover_jump",
-               "stepover_jump_realizations", "stepover_jump_resolved", "rough_ensemble", "rough_ensemble_resolved",
-               "rough_ensemble_long", "rough_ensemble_rest"]
+               "kink_angle_resolution", "kink_angle_depth", "kink_angle_depth_scaled", "kink_angle_depth_scaled_fine",
+               "stepover_jump", "stepover_jump_realizations", "stepover_jump_resolved", "rough_ensemble",
+               "rough_ensemble_resolved", "rough_ensemble_long", "rough_ensemble_rest"]
 
 # Metrics that are None by definition where the run gives them nothing to measure (no jump: no delay; no
 # broken trace at the kink: no branch angle), without a MetricError.

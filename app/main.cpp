@@ -6,12 +6,14 @@
 #include "fracas/driver/Scene.hpp"
 #include "fracas/driver/StopRequest.hpp"
 #include "fracas/Errors.hpp"
+#include "fracas/MpiStart.hpp"
 #include "fracas/Version.hpp"
 #include "fracas/output/Hdf5Status.hpp"
 
 #include <Tpetra_Core.hpp>
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -67,6 +69,8 @@ int main(int argc, char** argv) {
       return 0;
     }
   }
+  const auto start = std::chrono::steady_clock::now();
+  fracas::preferLeanMpiSingleton();
   Tpetra::ScopeGuard scope(&argc, &argv);
   auto comm = Tpetra::getDefaultComm();
   const bool root = comm->getRank() == 0;
@@ -78,6 +82,7 @@ int main(int argc, char** argv) {
   std::string scenePath;
   bool check = false;
   fracas::driver::RunOptions options;
+  options.startSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--print-parameters") {

@@ -9,6 +9,7 @@ target_sources(fracas PRIVATE
   fracas/EnergyLedger.cpp
   fracas/Collectives.cpp
   fracas/Backend.cpp
+  fracas/MpiStart.cpp
   fracas/ModuleRegistry.cpp
   fracas/ExplicitIntegrator.cpp
 )

@@ -15,8 +15,13 @@ function(fracas_add_test)
   endif()
   foreach(n IN LISTS T_RANKS)
     set(test_name ${T_NAME}_np${n})
-    add_test(NAME ${test_name}
-             COMMAND ${FRACAS_MPIEXEC} ${FRACAS_MPIEXEC_FLAGS} -np ${n} $<TARGET_FILE:${T_NAME}>)
+    # One rank runs as a plain process (an MPI singleton, as a user runs fracas): mpirun -np 1 costs 2-3 s a time.
+    if(n EQUAL 1)
+      add_test(NAME ${test_name} COMMAND $<TARGET_FILE:${T_NAME}>)
+    else()
+      add_test(NAME ${test_name}
+               COMMAND ${FRACAS_MPIEXEC} ${FRACAS_MPIEXEC_FLAGS} -np ${n} $<TARGET_FILE:${T_NAME}>)
+    endif()
     set(labels ${T_LABELS})
     if(n GREATER 1)
       list(APPEND labels mpi)

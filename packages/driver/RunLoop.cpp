@@ -18,6 +18,9 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace fracas::driver {
 
@@ -66,8 +69,16 @@ struct OutputClock {
   }
 };
 
+// The set-up's phases: the process's start (MPI, Kokkos; measured by the caller), then the scene's own.
+std::vector<std::pair<std::string, double>> setupPhases(const Scene& scene, const RunOptions& options) {
+  std::vector<std::pair<std::string, double>> phases{{"start", options.startSeconds}};
+  for (const auto& phase : scene.setupSeconds()) phases.push_back(phase);
+  return phases;
+}
+
 void writeSummary(const std::string& path, const Scene& scene, double wallSeconds, long stepsRun,
-                  double balanceError, double maxSpeed, const RunPeaks& peaks, double outputSeconds) {
+                  double balanceError, double maxSpeed, const RunPeaks& peaks, double outputSeconds,
+                  const std::vector<std::pair<std::string, double>>& setup) {
   const auto& mesh = scene.mesh();
   const double dt = scene.integrator().timeStep();
   const double updatesPerSecond = wallSeconds > 0 ? mesh.numGlobalElements() * stepsRun / wallSeconds : 0.0;
@@ -88,7 +99,6 @@ void writeSummary(const std::string& path, const Scene& scene, double wallSecond
       << "  \"wall_time_s\": " << jsonNumber(wallSeconds) << ",\n"
       << "  \"output_time_s\": " << jsonNumber(outputSeconds) << ",\n"
       << "  \"setup_time_s\": {";
-  const auto& setup = scene.setupSeconds();
   for (size_t k = 0; k < setup.size(); ++k)
     out << (k ? ", " : "") << "\"" << setup[k].first << "\": " << jsonNumber(setup[k].second);
   out << "},\n";
@@ -284,7 +294,7 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     const long stepsRun = integrator.stepCount() - firstStep;
     if (root)
       writeSummary(directory.workPath() + "/summary.json", scene, wall, stepsRun, balance, maxSpeed, peaks,
-                   output.seconds);
+                   output.seconds, setupPhases(scene, options));
     directory.commit();
     if (root && !quiet) {
       std::cout << std::defaultfloat << std::setprecision(4) << "finished " << stepsRun << " steps in "
@@ -293,7 +303,7 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
                 << "balance error " << balance << "; results in " << settings.output.directory << std::endl;
       double setup = 0.0;
       std::ostringstream phases;
-      for (const auto& [phase, seconds] : scene.setupSeconds()) {
+      for (const auto& [phase, seconds] : setupPhases(scene, options)) {
         setup += seconds;
         phases << (phases.tellp() > 0 ? ", " : "") << phase << " " << formatSeconds(seconds);
       }

@@ -9,6 +9,7 @@ struct RunOptions {
   bool restart = false;
   bool quiet = false;
   long stopAfterSteps = -1;  // checkpoint and stop after this many steps of this run, as if interrupted
+  double startSeconds = 0.0;  // what starting MPI and Kokkos took (the caller measures it), for the set-up split
 };
 
 enum class RunOutcome { Finished, Interrupted };

@@ -28,10 +28,13 @@ def options():
 
 
 def run_fracas(args, ranks=1, cwd=None, timeout=300, check=False, fracas=None):
-    """Runs fracas (under mpirun; `fracas`: another executable than --fracas) and returns the CompletedProcess
-    with text output."""
+    """Runs fracas (`fracas`: another executable than --fracas) and returns the CompletedProcess with text output.
+    One rank runs as a plain process, the way a user runs fracas (mpirun -np 1 would add 2-3 s to every run); more
+    ranks run under mpirun."""
     o = options()
-    command = [o.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), fracas or o.fracas] + list(args)
+    command = [fracas or o.fracas] + list(args)
+    if ranks != 1:
+        command = [o.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + command
     result = subprocess.run(command, cwd=cwd, capture_output=True, text=True, timeout=timeout)
     if check and result.returncode != 0:
         raise AssertionError(f"{' '.join(command)} failed ({result.returncode}):\n{result.stdout}\n{result.stderr}")

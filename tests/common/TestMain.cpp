@@ -1,9 +1,12 @@
 // Test entry point shared by all Fracas test executables: MPI and Kokkos live for the whole test program.
+#include "fracas/MpiStart.hpp"
+
 #include <Kokkos_Core.hpp>
 #include <gtest/gtest.h>
 #include <mpi.h>
 
 int main(int argc, char** argv) {
+  fracas::preferLeanMpiSingleton();
   MPI_Init(&argc, &argv);
   Kokkos::initialize(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);

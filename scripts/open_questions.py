@@ -149,7 +149,8 @@ def stepover_figure(rows, path, R0=552.2):
     for row, compressional in enumerate((False, True)):
         for col, damage in enumerate((True, False)):
             ax = axes[row, col]
-            mine = [r for r in rows if _flag(r.get("compressional")) == compressional and _flag(r.get("damage")) == damage]
+            mine = [r for r in rows
+                    if _flag(r.get("compressional")) == compressional and _flag(r.get("damage")) == damage]
             jumped = [r for r in mine if r.get("jumps step") is True]
             missed = [r for r in mine if r.get("jumps step") is not True]
             ax.scatter([float(r["overlap"]) / R0 for r in missed], [float(r["width"]) / R0 for r in missed],

@@ -241,10 +241,10 @@ class Study:
             self.factors.append(list(range(len(self.sweeps), len(self.sweeps) + len(members))))
             for member in members:
                 self.sweeps.append(self._sweep(member))
-            lengths = {len(self.sweeps[i][2]) for i in self.factors[-1]}
-            if len(lengths) > 1:
+            lengths = [f"{self.sweeps[i][0]}: {len(self.sweeps[i][2])}" for i in self.factors[-1]]
+            if len({len(self.sweeps[i][2]) for i in self.factors[-1]}) > 1:
                 raise StudyError(f"the zipped group '{sweep.get('name')}' has sweeps of different lengths "
-                                 f"({', '.join(f'{self.sweeps[i][0]}: {len(self.sweeps[i][2])}' for i in self.factors[-1])})")
+                                 f"({', '.join(lengths)})")
         self.fixed = _set_list(root, "Set")
         metrics = _value(root, "Metrics", "")
         self.metrics = [m.strip() for m in metrics.split(",") if m.strip()]

@@ -91,15 +91,17 @@ def _sweep_xml(name, path, values, indent):
     kind = _xml_value(values[0])[0]
     array = {"int": "Array(int)", "double": "Array(double)"}.get(kind, "Array(string)")
     text = ", ".join(_xml_value(v)[1] for v in values)
-    return [f'{indent}<ParameterList name="{name}">', f'{indent}  <Parameter name="Path" type="string" value="{path}"/>',
+    return [f'{indent}<ParameterList name="{name}">',
+            f'{indent}  <Parameter name="Path" type="string" value="{path}"/>',
             f'{indent}  <Parameter name="Values" type="{array}" value="{{{text}}}"/>', f"{indent}</ParameterList>"]
 
 
 def study_xml(name, sweeps, metrics, base=None, generator=None, sets=(), remove=(), run=None):
     """The text of a study file (docs/studies.md): `sweeps` as (name, path, values) with the Array type from the
-    values (strings and bools: Array(string)), or (name, None, [(name, path, values), ...]) for a zipped group, `metrics` one comma-separated string, the scene from `base` (a
-    path) or `generator` (fault_geometry.py's arguments) or neither (a sweep of Base scene), `sets` as (path,
-    value), `remove` the Reference's removals, `run` the Run list's {parameter: value}."""
+    values (strings and bools: Array(string)), or (name, None, [(name, path, values), ...]) for a zipped group,
+    `metrics` one comma-separated string, the scene from `base` (a path) or `generator` (fault_geometry.py's
+    arguments) or neither (a sweep of Base scene), `sets` as (path, value), `remove` the Reference's removals,
+    `run` the Run list's {parameter: value}."""
     lines = ['<ParameterList name="Study">', f'  <Parameter name="Name" type="string" value="{name}"/>']
     if base is not None:
         lines.append(f'  <Parameter name="Base scene" type="string" value="{base}"/>')

@@ -23,6 +23,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rupture_analysis as ra  # noqa: E402
 from study import mean_and_spread  # noqa: E402
 
 
@@ -30,6 +31,16 @@ def load_rows(directory):
     """The finished rows of a study's table.json."""
     with open(os.path.join(directory, "table.json")) as f:
         return [r for r in json.load(f) if r.get("status") == "finished"]
+
+
+def study_R0(directory, fault):
+    """R0 (m) of `fault` as the study's first case with results wrote it to its summary.json (all the cases of an
+    open-question study share the depth, so the scales)."""
+    for name in sorted(os.listdir(directory)):
+        scales = ra.summary_scales(os.path.join(directory, name, "output"), fault)
+        if name.startswith("case_") and scales is not None:
+            return scales["R0"]
+    raise SystemExit(f"open_questions.py: no case of {directory} has a summary.json with fault '{fault}'")
 
 
 def _number(value):
@@ -135,10 +146,10 @@ def stepover_table(rows):
     return "\n".join(lines)
 
 
-def stepover_figure(rows, path, R0=552.2):
+def stepover_figure(rows, path, R0):
     """The jump maps of stepover_table as four panels (dilational and compressional, with damage and without):
     width (in R0) against overlap (in R0), a filled circle coloured by the delay where the rupture jumped, a cross
-    where it did not."""
+    where it did not (R0 in m)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -211,7 +222,7 @@ def rough_table(rows):
     return "\n".join(lines)
 
 
-def slope_profile(rows, metric):
+def binned_profile(rows, metric):
     """{beta: [(bin centre, mean over seeds, std, n)]} of a profile metric ([[centre, value], ...]) against the
     slope or the curvature."""
     out = {}
@@ -233,7 +244,7 @@ def rough_figure(rows, path):
     for row, (against, unit) in enumerate((("slope", "local slope (deg)"), ("curvature", "curvature (1/km)"))):
         for ax, metric, label in ((axes[row, 0], f"weakened per km against {against}", "weakened interfaces per km"),
                                   (axes[row, 1], f"zone width against {against}", "zone width (m)")):
-            for beta, points in slope_profile(rows, metric).items():
+            for beta, points in binned_profile(rows, metric).items():
                 points = [p for p in points if p[1] is not None]
                 ax.errorbar([p[0] for p in points], [p[1] for p in points], yerr=[p[2] or 0.0 for p in points],
                             fmt="o-", capsize=3, label=f"beta = {beta:g}")
@@ -256,8 +267,10 @@ def main(argv=None):
         print(f"open_questions.py: {a.study_dir} has no finished case", file=sys.stderr)
         return 2
     print({"kink": kink_table, "stepover": stepover_table, "rough": rough_table}[a.question](rows))
-    if a.figure:
-        {"kink": kink_figure, "stepover": stepover_figure, "rough": rough_figure}[a.question](rows, a.figure)
+    if a.figure and a.question == "stepover":
+        stepover_figure(rows, a.figure, study_R0(a.study_dir, "main"))
+    elif a.figure:
+        (kink_figure if a.question == "kink" else rough_figure)(rows, a.figure)
     return 0
 
 

@@ -465,12 +465,13 @@ def slip_beyond_times(time, slip, level):
 
 
 def stepover_faults(results, metric):
-    """(first, second, end) of a step-over: the two faults' nodes (x, y, along), rupture times and the times
+    """(first, second, ends) of a step-over: the two faults' nodes (x, y, along), rupture times and the times
     their slip passed D_c ("beyond", -1: never), the first being the one whose slip passed D_c first, and the
-    index of the first fault's end nearer the second fault's points. A fault counts as ruptured where its slip
+    indices of the first fault's ends. A fault counts as ruptured where its slip
     exceeds its D_c (Faults-><name>->Dc of the case's scene): the passing waves push the slip rate of the second
-    fault past faults.h5's 1 mm/s rupture threshold without any rupture (docs/stepover.md). None for first and
-    second where neither fault's slip has passed D_c."""
+    fault past faults.h5's 1 mm/s rupture threshold without any rupture (docs/stepover.md). `ends` is (tip, far
+    end): the first fault's end nearer the second fault's points, then its other end. None where neither
+    fault's slip has passed D_c."""
     names = ra.fault_names(results)
     if len(names) != 2:
         raise MetricError(f"'{metric}' is for two faults; faults.h5 has {names}")
@@ -485,39 +486,37 @@ def stepover_faults(results, metric):
                            "beyond": slip_beyond_times(np.array(g["time"]), np.array(g["slip"]), dc)})
     first_times = [np.min(g["beyond"][g["beyond"] >= 0]) if (g["beyond"] >= 0).any() else math.inf for g in faults]
     if not np.isfinite(min(first_times)):
-        return None, None, None
+        return None
     first, second = (faults[0], faults[1]) if first_times[0] <= first_times[1] else (faults[1], faults[0])
     nodes = first["nodes"]
     ends = [int(np.argmin(nodes[:, 2])), int(np.argmax(nodes[:, 2]))]
     gap = [np.min(np.hypot(*(second["nodes"][:, :2] - nodes[e, :2]).T)) for e in ends]
-    return first, second, ends[int(np.argmin(gap))]
+    return first, second, (ends if gap[0] <= gap[1] else ends[::-1])
 
 
 def step_jump(results):
     """(jumps, delay) of fault_metrics.jump_measure for a step-over (the faults of stepover_faults): the first
     fault's arrival at its end nearer the second fault is its rupture time there."""
-    first, second, end = stepover_faults(results, "jumps step")
-    if first is None:
+    faults = stepover_faults(results, "jumps step")
+    if faults is None:
         return False, math.nan  # neither fault has ruptured yet: no jump, and no delay to measure
+    first, second, (tip, _) = faults
     nodes = first["nodes"]
-    return fm.jump_measure(nodes[:, 2], first["t"], second["beyond"], nodes[end, 2])
+    return fm.jump_measure(nodes[:, 2], first["t"], second["beyond"], nodes[tip, 2])
 
 
 def tip_damage_towards_step(results, R0):
     """fault_metrics.tip_side_share of the weakened traces within TIP_REACH_R0 of the first fault's end nearer
     the second fault (stepover_faults), towards the second fault's middle."""
     metric = "tip damage towards step"
-    first, second, end = stepover_faults(results, metric)
-    if first is None:
+    faults = stepover_faults(results, metric)
+    if faults is None:
         raise MetricError(f"neither fault of {results} has slipped past its D_c: no first fault, no tip")
-    traces_file(results, metric)
-    traces = fm.read_traces(results)
-    weakened = traces["weakening_time"] >= 0
-    midpoints = traces["points"].reshape(-1, 2, 2).mean(axis=1)[weakened]
-    nodes = first["nodes"]
-    other = int(np.argmax(nodes[:, 2])) if end == int(np.argmin(nodes[:, 2])) else int(np.argmin(nodes[:, 2]))
-    tip, middle = nodes[end, :2], second["nodes"][:, :2].mean(axis=0)
-    share, count = fm.tip_side_share(midpoints, tip, tip - nodes[other, :2], middle, TIP_REACH_R0 * R0)
+    first, second, ends = faults
+    midpoints, _ = weakened_traces(results, metric)
+    tip, far = (first["nodes"][e, :2] for e in ends)
+    share, count = fm.tip_side_share(midpoints, tip, tip - far, second["nodes"][:, :2].mean(axis=0),
+                                     TIP_REACH_R0 * R0)
     if count == 0:
         raise MetricError(f"no weakened trace of {results} lies within {TIP_REACH_R0} R0 of the first fault's tip")
     return share
@@ -528,13 +527,10 @@ def geometry_bins(results, which):
     slope (deg) for the metrics `... against slope`, over CURVATURE_EDGES_PER_KM of the curvature (1/km) for
     `... against curvature`."""
     fault = single_fault(results, which)
-    traces_file(results, which)
-    traces = fm.read_traces(results)
+    midpoints, _ = weakened_traces(results, which)
     nodes = np.column_stack([fault.x, fault.y, fault.s])
     slope, curvature = fm.local_geometry(nodes)
     quantity, edges = (slope, SLOPE_EDGES_DEG) if which.endswith("slope") else (curvature * 1e3, CURVATURE_EDGES_PER_KM)
-    weakened = traces["weakening_time"] >= 0
-    midpoints = traces["points"].reshape(-1, 2, 2).mean(axis=1)[weakened]
     density, width = fm.damage_against_geometry(midpoints, nodes, quantity, edges)
     values = density * 1000.0 if which.startswith("weakened") else width
     centres = 0.5 * (np.array(edges[1:]) + np.array(edges[:-1]))

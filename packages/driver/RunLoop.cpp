@@ -292,22 +292,23 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     const double balance = EnergyLog::relativeBalanceError(finalEnergy, initialTotal);
     const double maxSpeed = integrator.maxSpeed();
     const long stepsRun = integrator.stepCount() - firstStep;
+    const auto setup = setupPhases(scene, options);
     if (root)
       writeSummary(directory.workPath() + "/summary.json", scene, wall, stepsRun, balance, maxSpeed, peaks,
-                   output.seconds, setupPhases(scene, options));
+                   output.seconds, setup);
     directory.commit();
     if (root && !quiet) {
       std::cout << std::defaultfloat << std::setprecision(4) << "finished " << stepsRun << " steps in "
                 << formatSeconds(wall) << " ("
                 << (wall > 0 ? mesh.numGlobalElements() * stepsRun / wall : 0.0) << " element updates/s), energy "
                 << "balance error " << balance << "; results in " << settings.output.directory << std::endl;
-      double setup = 0.0;
+      double setupTotal = 0.0;
       std::ostringstream phases;
-      for (const auto& [phase, seconds] : setupPhases(scene, options)) {
-        setup += seconds;
+      for (const auto& [phase, seconds] : setup) {
+        setupTotal += seconds;
         phases << (phases.tellp() > 0 ? ", " : "") << phase << " " << formatSeconds(seconds);
       }
-      std::cout << "set-up " << formatSeconds(setup) << " (" << phases.str() << "); of the time loop, output "
+      std::cout << "set-up " << formatSeconds(setupTotal) << " (" << phases.str() << "); of the time loop, output "
                 << formatSeconds(output.seconds) << std::endl;
     }
     return RunOutcome::Finished;

@@ -82,12 +82,17 @@ class OpenQuestionStudies(harness.WorkDirTest):
         # The finer sweeps, realizations, resolved and longer runs of the same questions: each study file's
         # first case runs and gives every metric or a reason (the stepover_jump_resolved one through its zipped
         # group of sweeps).
-        files = [f[:-4] for f in os.listdir(STUDIES) if f.endswith(".xml")
-                 and "Open question" in open(os.path.join(STUDIES, f)).read(400)]
+        files = [f[:-4] for f in os.listdir(STUDIES) if f.endswith(".xml") and is_open_question_study(f)]
         self.assertEqual(sorted(files), sorted(STUDY_NAMES))
         for name in sorted(set(STUDY_NAMES) - {"kink_angle", "kink_angle_depth", "stepover_jump", "rough_ensemble"}):
             with self.subTest(study=name):
                 self.run_tiny(name)
+
+
+def is_open_question_study(name):
+    """Whether input/studies/<name>'s header comment says it belongs to docs/open-questions.md."""
+    with open(os.path.join(STUDIES, name)) as f:
+        return "Open question" in f.read(400)
 
 
 # Every study file of docs/open-questions.md.

@@ -62,7 +62,7 @@ class StepoverAndRough(unittest.TestCase):
                 for c in ("false", "true") for d in ("true", "false")]
         with tempfile.TemporaryDirectory() as work:
             path = os.path.join(work, "jumps.png")
-            oq.stepover_figure(rows, path)
+            oq.stepover_figure(rows, path, R0=552.0)
             with open(path, "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
 
@@ -82,7 +82,7 @@ class StepoverAndRough(unittest.TestCase):
         self.assertEqual(row["residual shear std"], "-")  # a metric the rows lack
         rows[1]["residual ratio mean"] = None  # a seed without a value: the cell says how many gave one
         self.assertEqual(cells(oq.rough_table(rows))["residual ratio mean"], "0.3 (n = 1)")
-        profile = oq.slope_profile(rows, "weakened per km against slope")[0.002]
+        profile = oq.binned_profile(rows, "weakened per km against slope")[0.002]
         self.assertEqual(profile[0][:2], (-1.0, 3.0))
         self.assertEqual(profile[1][1:], (None, None, 0))
 

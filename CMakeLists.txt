@@ -47,7 +47,8 @@ target_include_directories(fracas PUBLIC
 # HDF5 is public: the installed fracas/output/Hdf5Io.hpp includes hdf5.h.
 target_link_libraries(fracas PUBLIC Fracas::TrilinosDeps MPI::MPI_CXX HDF5OpenMPI::HDF5
                       PRIVATE METIS::METIS Gmsh::Gmsh)
-target_compile_options(fracas PRIVATE -Wall -Wextra -Wno-unused-parameter)
+include(FracasFloatingPoint)
+target_compile_options(fracas PRIVATE -Wall -Wextra -Wno-unused-parameter ${FRACAS_FLOATING_POINT_OPTIONS})
 configure_file(cmake/Version.hpp.in "${PROJECT_BINARY_DIR}/generated/fracas/Version.hpp" @ONLY)
 
 # Installed executables find the installed libfracas (and dependencies outside the system's directories, such as a

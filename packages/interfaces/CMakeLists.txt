@@ -1,2 +1,2 @@
-target_sources(fracas PRIVATE DamageParameters.cpp InterfaceSet.cpp TraceDocument.cpp TraceWriter.cpp DamageZoneModule.cpp
+target_sources(fracas PRIVATE DamageParameters.cpp InterfaceSet.cpp InterfaceForces.cpp TraceDocument.cpp TraceWriter.cpp DamageZoneModule.cpp
                               DamageZoneFactory.cpp)

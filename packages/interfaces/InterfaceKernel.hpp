@@ -28,6 +28,9 @@ enum EndRecordField : int {
 // Both together in one row per end (output, checkpoints): the state's columns, then the record's.
 constexpr int kEndRowWidth = kNumEndFields + kNumEndRecordFields;
 constexpr int endRowColumn(EndRecordField f) { return kNumEndFields + f; }
+// The end state, column-major: each field of consecutive ends is one run in memory (InterfaceBlockKernel.hpp).
+template <class MemSpace>
+using EndStateView = Kokkos::View<double**, Kokkos::LayoutLeft, MemSpace>;
 // Per interface state: first time an end weakened (D > 0), first time both ends were broken (D = 1).
 enum InterfaceField : int { kWeakeningTime, kBreakTime, kNumInterfaceFields };
 
@@ -88,7 +91,7 @@ struct Geometry {
   }
 };
 
-// One evaluation of every interface: tractions at both ends into the slots, the state (damage, friction, work,
+// One evaluation of an interface, in any state: tractions at both ends into the slots, the state (damage, friction, work,
 // dissipation, rupture and break times) advanced. Work is the trapezoidal rule of each end's tractions;
 // dissipation is the law's own (cohesion psi0 dD, friction mu p d path), so quadrature errors stay out of it.
 template <class MemSpace, class DisplacementView>
@@ -99,7 +102,7 @@ struct InterfaceForceKernel {
   Kokkos::View<double*, MemSpace> length, pf;      // h [m], p^f [Pa]
   Kokkos::View<double* [kNumInterfaceConstants], MemSpace> constants;  // interfaceConstants of each
   Kokkos::View<double* [2], MemSpace> fs, handover;  // per end: f_s, hand-over radius [m] (0: never)
-  Kokkos::View<double**, MemSpace> s;              // (2 i + k, EndField)
+  EndStateView<MemSpace> s;                        // (2 i + k, EndField)
   Kokkos::View<double**, MemSpace> r;              // (2 i + k, EndRecordField)
   Kokkos::View<double**, MemSpace> times;          // (i, InterfaceField)
   Kokkos::View<double* [2], MemSpace> slot;        // 4 i + 2 k + side (0: A, 1: B)
@@ -172,9 +175,10 @@ struct InterfaceForceKernel {
     if (broken && times(i, kBreakTime) < 0.0) times(i, kBreakTime) = time;
   }
 
+  // Every interface through this general path (InterfaceBlockKernel.hpp runs the same law faster).
   template <class ExecSpace>
-  void run(int numInterfaces) const {
-    Kokkos::parallel_for("fracas::interface_forces", Kokkos::RangePolicy<ExecSpace>(0, numInterfaces), *this);
+  void runEach(int numInterfaces) const {
+    Kokkos::parallel_for("fracas::interface_forces_each", Kokkos::RangePolicy<ExecSpace>(0, numInterfaces), *this);
   }
 };
 

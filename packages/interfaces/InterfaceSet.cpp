@@ -2,6 +2,7 @@
 
 #include "fracas/Errors.hpp"
 #include "fracas/ViewHelpers.hpp"
+#include "fracas/interfaces/InterfaceForces.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -219,7 +220,7 @@ void InterfaceSet::setup(const SetupContext& context) {
   offsetN_ = hostFilled<RealView>("interface offset n", n, [&](size_t i) { return offsets[localToGlobal_[i]][0]; });
   offsetT_ = hostFilled<RealView>("interface offset t", n, [&](size_t i) { return offsets[localToGlobal_[i]][1]; });
   initialEnergy_ = Kokkos::View<double* [3], MemSpace>("interface initial energy", n);
-  endState_ = Kokkos::View<double**, MemSpace>("interface end state", 2 * n, kNumEndFields);
+  endState_ = EndStateView<MemSpace>("interface end state", 2 * n, kNumEndFields);
   endRecord_ = Kokkos::View<double**, MemSpace>("interface end record", 2 * n, kNumEndRecordFields);
   interfaceState_ = Kokkos::View<double**, MemSpace>("interface state", n, kNumInterfaceFields);
   {
@@ -264,7 +265,7 @@ void InterfaceSet::addForces(const StepState& state, NodalView force) {
     const InterfaceForceKernel<MemSpace, ConstNodalView> kernel{
         geo,       law_, lawTable_, length_, frictionPenalty_, constants_, staticFriction_, handover_, endState_,
         endRecord_, interfaceState_, slotForce_, time, dt, threshold};
-    kernel.run<ExecSpace>(static_cast<int>(n));
+    computeInterfaceForces(kernel, static_cast<int>(n));
   }
   gatherSlots(gather_, slotForce_, force);
 }

@@ -142,7 +142,7 @@ class InterfaceSet {
   Kokkos::View<double*, MemSpace> length_, offsetN_, offsetT_, frictionPenalty_;
   Kokkos::View<double* [kNumInterfaceConstants], MemSpace> constants_;  // interfaceConstants of each
   Kokkos::View<double* [2], MemSpace> staticFriction_, handover_;
-  Kokkos::View<double**, MemSpace> endState_;      // (2 i + k, EndField)
+  EndStateView<MemSpace> endState_;                // (2 i + k, EndField)
   Kokkos::View<double**, MemSpace> endRecord_;     // (2 i + k, EndRecordField)
   Kokkos::View<double**, MemSpace> interfaceState_;  // (i, InterfaceField)
   Kokkos::View<double* [3], MemSpace> initialEnergy_;  // stored energy of each end at rest (normal, cohesive

@@ -8,3 +8,6 @@ fracas_add_test(NAME test_cohesive_energy SOURCES test_cohesive_energy.cpp ${PRO
                 LABELS unit interfaces)
 fracas_add_test(NAME test_friction_energy SOURCES test_friction_energy.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
                 LABELS unit interfaces)
+fracas_add_test(NAME test_interface_block SOURCES test_interface_block.cpp
+                ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp LABELS unit interfaces)
+target_include_directories(test_interface_block PRIVATE ${PROJECT_SOURCE_DIR}/tests/portability)

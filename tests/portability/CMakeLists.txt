@@ -27,6 +27,8 @@ target_include_directories(fracas_kernels INTERFACE ${FRACAS_SOURCE_DIR}/src
                                                     ${CMAKE_CURRENT_BINARY_DIR}/package-include
                                                     ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fracas_kernels INTERFACE ${kokkos_target})
+include(${FRACAS_SOURCE_DIR}/cmake/FracasFloatingPoint.cmake)
+target_compile_options(fracas_kernels INTERFACE ${FRACAS_FLOATING_POINT_OPTIONS})
 
 enable_testing()
 add_executable(test_kernel_portability test_kernel_portability.cpp)

@@ -5,7 +5,7 @@
 #include "fracas/contact/ContactKernel.hpp"
 #include "fracas/elasticity/CstKernel.hpp"
 #include "fracas/SlotGather.hpp"
-#include "fracas/interfaces/InterfaceKernel.hpp"
+#include "fracas/interfaces/InterfaceBlockKernel.hpp"
 
 #include <Kokkos_Core.hpp>
 
@@ -122,9 +122,19 @@ struct ElementCase {
   }
 };
 
+// The shares of InterfaceCase's draws. The defaults drive most ends beyond breaking; a small `rate` keeps most of
+// them in the elastic range, the state of a damage zone at most steps.
+struct InterfaceMix {
+  double cohesive = 0.8;  // interfaces with cohesion (the others: friction and contact only, as a fault's)
+  double damaged = 0.3;   // interfaces damaged at the start (0 < D < 1)
+  double broken = 0.2;    // of the others, broken at the start (D = 1)
+  double rate = 1.0;      // scale of the displacement rates
+};
+
 // n interfaces with random orientation, length 50-150 m, displacements from overlap to beyond breaking, part of
 // them already damaged or broken, some handed over; evaluated `steps` times with the displacements growing, so
-// damage, friction and the rupture and break times all evolve.
+// damage, friction and the rupture and break times all evolve. `each`: every interface through the kernel's
+// general path instead of the blocked one.
 template <class ExecSpace>
 struct InterfaceCase {
   using Mem = typename ExecSpace::memory_space;
@@ -137,10 +147,12 @@ struct InterfaceCase {
   Kokkos::View<double*, Mem> length, pf;
   Kokkos::View<double* [interfaces::kNumInterfaceConstants], Mem> constants;
   Kokkos::View<double* [2], Mem> fs, handover, slot;
-  Kokkos::View<double**, Mem> state, record, times;
+  interfaces::EndStateView<Mem> state;
+  Kokkos::View<double**, Mem> record, times;
   std::vector<double> rate;  // displacement rate per node and direction [m/step]
+  bool each = false;
 
-  InterfaceCase(int count, unsigned seed) : n(count) {
+  InterfaceCase(int count, unsigned seed, const InterfaceMix& mix = {}) : n(count) {
     std::mt19937 random(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     Kokkos::View<double* [2], Mem> X("X", 4 * n);
@@ -197,13 +209,13 @@ struct InterfaceCase {
       hNodes(i, 3) = 4 * i + 3;
       hON(i) = -1e-5 * unit(random);
       hOT(i) = 1e-5 * (unit(random) - 0.5);
-      hLaw(i) = unit(random) < 0.8 ? 0 : 1;
+      hLaw(i) = unit(random) < mix.cohesive ? 0 : 1;
       hLen(i) = h;
       hPf(i) = (0.01 + unit(random)) * 1000 * E;
       double c[interfaces::kNumInterfaceConstants];
       interfaces::interfaceConstants(hTable(hLaw(i)), h, hPf(i), c);
       for (int k = 0; k < interfaces::kNumInterfaceConstants; ++k) hConstants(i, k) = c[k];
-      const double damage = unit(random) < 0.3 ? unit(random) : (unit(random) < 0.2 ? 1.0 : 0.0);
+      const double damage = unit(random) < mix.damaged ? unit(random) : (unit(random) < mix.broken ? 1.0 : 0.0);
       for (int k = 0; k < 2; ++k) {
         hFs(i, k) = 0.5 + 0.2 * unit(random);
         hHand(i, k) = unit(random) < 0.3 ? 0.01 * unit(random) : 0.0;
@@ -211,7 +223,7 @@ struct InterfaceCase {
         hR(2 * i + k, interfaces::kRuptureTime) = -1.0;
       }
       hT(i, interfaces::kWeakeningTime) = hT(i, interfaces::kBreakTime) = -1.0;
-      for (int c = 0; c < 8; ++c) rate[8 * i + c] = 2e-5 * (unit(random) - 0.5);
+      for (int c = 0; c < 8; ++c) rate[8 * i + c] = mix.rate * 2e-5 * (unit(random) - 0.5);
     }
     Kokkos::deep_copy(X, hX);
     Kokkos::deep_copy(nodes, hNodes);
@@ -237,10 +249,18 @@ struct InterfaceCase {
       for (int c = 0; c < 8; ++c) hu(4 * i + c / 2, c % 2) = step * rate[8 * i + c] * 10.0;
     Kokkos::deep_copy(u, hu);
   }
+  // The kernel of evaluation `step` (time 1e-3 step, dt 1e-3, rupture threshold 1e-3).
+  template <class DisplacementView = Nodal>
+  interfaces::InterfaceForceKernel<Mem, DisplacementView> kernelOf(int step) const {
+    const interfaces::Geometry<Mem, DisplacementView> g{geo.X, geo.u, geo.nodes, geo.offsetN, geo.offsetT};
+    return {g, law, table, length, pf, constants, fs, handover, state, record, times, slot, 1e-3 * step, 1e-3, 1e-3};
+  }
   void evaluate(int step) {
-    interfaces::InterfaceForceKernel<Mem, Nodal>{geo,  law,   table, length, pf,          constants, fs,
-                                                 handover, state, record, times, slot, 1e-3 * step, 1e-3, 1e-3}
-        .template run<ExecSpace>(n);
+    const auto kernel = kernelOf(step);
+    if (each)
+      kernel.template runEach<ExecSpace>(n);
+    else
+      interfaces::BlockedInterfaceForces<Mem, Nodal>::template run<ExecSpace>(kernel, n);
     Kokkos::fence();
   }
   void run(int steps) {

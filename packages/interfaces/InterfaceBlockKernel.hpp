@@ -8,20 +8,12 @@
 // path an interface takes (tests/interfaces/test_interface_block.cpp checks it on random states).
 // Three phases per block: gather into per-end arrays, the law on the arrays (no branches, no memory but the
 // arrays), store back; the end state is column-major (EndStateView), so each field of the eight ends is one run.
+#include "fracas/CpuClones.hpp"
 #include "fracas/interfaces/InterfaceKernel.hpp"
 
 namespace fracas::interfaces {
 
 constexpr int kBlockInterfaces = 4;
-
-// On x86-64 with GCC the elastic-range path is compiled twice, for AVX2 (four ends per vector) and for the
-// baseline (two), and the dynamic loader picks what the CPU runs. Neither uses fused multiply-adds
-// (cmake/FracasFloatingPoint.cmake), so both round the same. FRACAS_NO_CPU_CLONES: the baseline alone.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(FRACAS_NO_CPU_CLONES)
-#define FRACAS_BLOCK_CLONES __attribute__((target_clones("avx2", "default"), noinline))
-#else
-#define FRACAS_BLOCK_CLONES KOKKOS_INLINE_FUNCTION
-#endif
 
 template <class MemSpace, class DisplacementView>
 struct BlockedInterfaceForces {
@@ -56,9 +48,9 @@ struct BlockedInterfaceForces {
     return k.table(first).cohesive;
   }
 
-  // The elastic-range path of the four interfaces from i0. Sets general[j] for an interface it leaves to the
+  // The elastic-range path of the four interfaces from i0 (AVX2 or baseline, CpuClones.hpp). Sets general[j] for an interface it leaves to the
   // general path (an end beyond its elastic range, or broken), whose state and records it leaves as they were.
-  FRACAS_BLOCK_CLONES void intactBlock(const int i0, bool general[B]) const {
+  FRACAS_CPU_CLONES void intactBlock(const int i0, bool general[B]) const {
     const InterfaceLaw L = k.table(k.law(i0));
     const auto& s = k.s;
     const int q0 = 2 * i0;

@@ -1,6 +1,7 @@
 #include "fracas/ExplicitIntegrator.hpp"
 
 #include "fracas/Errors.hpp"
+#include "fracas/VelocityUpdate.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_MultiVector.hpp>
@@ -146,33 +147,15 @@ void ExplicitIntegrator::computeAccelerations(const StepState& state) {
   for (const auto& m : modules_)
     if (m->hasCouplingForces()) m->addCouplingForces(state, f, mass_, dashpots_);
   const NodalView v = nodal(*v_), a = nodal(*a_);
-  const auto mass = mass_;
-  const auto c = dashpots_;
-  const double h = 0.5 * dt_;
   const LO n = mesh_.numOwnedNodes();
-  if (hasDashpots_) {
-    Kokkos::parallel_for(
-        "fracas::velocity_update_damped", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const int i) {
-          // (m I + h C) v_new = m v + h f, C = [[cxx, cxy], [cxy, cyy]]
-          const double m = mass(i);
-          const double a11 = m + h * c(i, 0), a22 = m + h * c(i, 1), a12 = h * c(i, 2);
-          const double r1 = m * v(i, 0) + h * f(i, 0), r2 = m * v(i, 1) + h * f(i, 1);
-          const double det = a11 * a22 - a12 * a12;
-          const double vx = (a22 * r1 - a12 * r2) / det, vy = (a11 * r2 - a12 * r1) / det;
-          v(i, 0) = vx;
-          v(i, 1) = vy;
-          a(i, 0) = (f(i, 0) - c(i, 0) * vx - c(i, 2) * vy) / m;
-          a(i, 1) = (f(i, 1) - c(i, 2) * vx - c(i, 1) * vy) / m;
-        });
-  } else {
-    Kokkos::parallel_for(
-        "fracas::velocity_update", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const int i) {
-          for (int d = 0; d < 2; ++d) {
-            a(i, d) = f(i, d) / mass(i);
-            v(i, d) += h * a(i, d);
-          }
-        });
-  }
+  const VelocityUpdate update(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_);
+  constexpr int kNodesPerChunk = 512;  // one call of the update (CpuClones.hpp) per chunk
+  Kokkos::parallel_for(
+      "fracas::velocity_update", Kokkos::RangePolicy<ExecSpace>(0, (n + kNodesPerChunk - 1) / kNodesPerChunk),
+      KOKKOS_LAMBDA(const int chunk) {
+        const int begin = chunk * kNodesPerChunk, end = begin + kNodesPerChunk;
+        update(begin, end < n ? end : n);
+      });
   for (const auto& m : modules_) m->constrain(v, a);
 }
 

@@ -12,5 +12,5 @@ target_sources(fracas PRIVATE
   fracas/MpiStart.cpp
   fracas/ModuleRegistry.cpp
   fracas/ExplicitIntegrator.cpp
-  fracas/VelocityUpdate.cpp
+  fracas/VerletUpdates.cpp
 )

@@ -1,7 +1,7 @@
 #include "fracas/ExplicitIntegrator.hpp"
 
 #include "fracas/Errors.hpp"
-#include "fracas/VelocityUpdate.hpp"
+#include "fracas/VerletUpdates.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_MultiVector.hpp>
@@ -135,6 +135,18 @@ StepState ExplicitIntegrator::currentState() const {
   return s;
 }
 
+template <class Update>
+void ExplicitIntegrator::forEachNodeChunk(const Update& update) const {
+  const LO n = mesh_.numOwnedNodes();
+  constexpr int kNodesPerChunk = 512;  // one call of the update (CpuClones.hpp) per chunk
+  Kokkos::parallel_for(
+      "fracas::nodal_update", Kokkos::RangePolicy<ExecSpace>(0, (n + kNodesPerChunk - 1) / kNodesPerChunk),
+      KOKKOS_LAMBDA(const int chunk) {
+        const int begin = chunk * kNodesPerChunk, end = begin + kNodesPerChunk;
+        update(begin, end < n ? end : n);
+      });
+}
+
 void ExplicitIntegrator::refreshOverlap() {
   mesh_.importToOverlap(*u_, *uOverlap_);
   if (needOverlapVelocity_) mesh_.importToOverlap(*v_, *vOverlap_);
@@ -147,15 +159,7 @@ void ExplicitIntegrator::computeAccelerations(const StepState& state) {
   for (const auto& m : modules_)
     if (m->hasCouplingForces()) m->addCouplingForces(state, f, mass_, dashpots_);
   const NodalView v = nodal(*v_), a = nodal(*a_);
-  const LO n = mesh_.numOwnedNodes();
-  const VelocityUpdate update(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_);
-  constexpr int kNodesPerChunk = 512;  // one call of the update (CpuClones.hpp) per chunk
-  Kokkos::parallel_for(
-      "fracas::velocity_update", Kokkos::RangePolicy<ExecSpace>(0, (n + kNodesPerChunk - 1) / kNodesPerChunk),
-      KOKKOS_LAMBDA(const int chunk) {
-        const int begin = chunk * kNodesPerChunk, end = begin + kNodesPerChunk;
-        update(begin, end < n ? end : n);
-      });
+  forEachNodeChunk(VelocityUpdate(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_));
   for (const auto& m : modules_) m->constrain(v, a);
 }
 
@@ -182,17 +186,8 @@ size_t ExplicitIntegrator::nodalStateBytes() const {
 }
 
 void ExplicitIntegrator::step() {
-  const double dt = dt_, h = 0.5 * dt_;
-  {
-    const NodalView u = nodal(*u_), v = nodal(*v_), a = nodal(*a_);
-    Kokkos::parallel_for(
-        "fracas::drift", Kokkos::RangePolicy<ExecSpace>(0, mesh_.numOwnedNodes()), KOKKOS_LAMBDA(const int i) {
-          for (int d = 0; d < 2; ++d) {
-            v(i, d) += h * a(i, d);
-            u(i, d) += dt * v(i, d);
-          }
-        });
-  }
+  const double dt = dt_;
+  forEachNodeChunk(Drift(nodal(*u_), nodal(*v_), nodal(*a_), dt));
   refreshOverlap();
   computeAccelerations(currentState());
   time_ += dt;

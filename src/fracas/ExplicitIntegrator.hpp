@@ -51,6 +51,9 @@ class ExplicitIntegrator {
  private:
   void computeAccelerations(const StepState& state);
   void refreshOverlap();
+  // Runs update(begin, end) over the owned nodes in chunks (VerletUpdates.hpp).
+  template <class Update>
+  void forEachNodeChunk(const Update& update) const;
 
   const Discretization& mesh_;
   std::vector<std::unique_ptr<Module>> modules_;

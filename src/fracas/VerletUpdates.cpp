@@ -1,4 +1,4 @@
-#include "fracas/VelocityUpdate.hpp"
+#include "fracas/VerletUpdates.hpp"
 
 #include "fracas/CpuClones.hpp"
 
@@ -6,6 +6,17 @@ namespace fracas {
 namespace {
 
 // Plain restrict-qualified arrays: the form the vectoriser takes (it gives up on the same loops over members).
+FRACAS_CPU_CLONES void drift(int begin, int end, double dt, double h, double* __restrict ux, double* __restrict uy,
+                             double* __restrict vx, double* __restrict vy, const double* __restrict ax,
+                             const double* __restrict ay) {
+  for (int i = begin; i < end; ++i) {
+    vx[i] += h * ax[i];
+    ux[i] += dt * vx[i];
+    vy[i] += h * ay[i];
+    uy[i] += dt * vy[i];
+  }
+}
+
 FRACAS_CPU_CLONES void dampedUpdate(int begin, int end, double h, double* __restrict vx, double* __restrict vy,
                                     double* __restrict ax, double* __restrict ay, const double* __restrict fx,
                                     const double* __restrict fy, const double* __restrict mass,
@@ -35,6 +46,8 @@ FRACAS_CPU_CLONES void undampedUpdate(int begin, int end, double h, double* __re
 }
 
 }  // namespace
+
+void Drift::operator()(int begin, int end) const { drift(begin, end, dt, h, ux, uy, vx, vy, ax, ay); }
 
 void VelocityUpdate::operator()(int begin, int end) const {
   if (dashpots)

@@ -1,0 +1,40 @@
+#pragma once
+// The two nodal passes of ExplicitIntegrator's velocity-Verlet step over a range of owned nodes. Written over raw
+// columns so that the compiler vectorises them (four nodes per AVX2 instruction, through CpuClones.hpp); the
+// expressions are those of the scalar loops they replaced, so the results are the same to the bit.
+#include "fracas/Module.hpp"
+
+namespace fracas {
+
+// The first half: v += h a, then u += dt v (h = dt / 2).
+struct Drift {
+  double *ux, *uy, *vx, *vy;
+  const double *ax, *ay;
+  double dt, h;
+
+  Drift(NodalView u, NodalView v, ConstNodalView a, double step)
+      : ux(u.data()), uy(u.data() + u.stride(1)), vx(v.data()), vy(v.data() + v.stride(1)), ax(a.data()),
+        ay(a.data() + a.stride(1)), dt(step), h(0.5 * step) {}
+
+  // Nodes begin to end - 1.
+  void operator()(int begin, int end) const;
+};
+
+// The second half, after the forces: with nodal dashpots C, (m I + h C) v_new = m v + h f and
+// a = (f - C v_new) / m; without, a = f / m and v += h a.
+struct VelocityUpdate {
+  double *vx, *vy, *ax, *ay;
+  const double *fx, *fy, *mass;
+  const double* dashpots;  // (cxx, cyy, cxy) per node; null: none
+  double h;
+
+  VelocityUpdate(NodalView v, NodalView a, ConstNodalView f, Kokkos::View<const double*, MemSpace> m,
+                 Kokkos::View<const double* [3], MemSpace> c, bool damped, double halfStep)
+      : vx(v.data()), vy(v.data() + v.stride(1)), ax(a.data()), ay(a.data() + a.stride(1)), fx(f.data()),
+        fy(f.data() + f.stride(1)), mass(m.data()), dashpots(damped ? c.data() : nullptr), h(halfStep) {}
+
+  // Nodes begin to end - 1.
+  void operator()(int begin, int end) const;
+};
+
+}  // namespace fracas

@@ -1,5 +1,6 @@
 #include "fracas/elasticity/ElasticityModule.hpp"
 
+#include "fracas/elasticity/CstForces.hpp"
 #include "fracas/elasticity/ElementFrequency.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Gather.hpp"
@@ -159,7 +160,7 @@ void ElasticityModule::addForces(const StepState& state, NodalView forceOwned) {
   CstForceKernel<ExecSpace, MemSpace, ConstNodalView> kernel{
       mesh_->elementNodes(), geometry_.gradN, geometry_.area, state.displacementOverlap,
       state.velocityOverlap, constants_,      cornerForces_,  viscousPower_,  elementDamping_};
-  kernel.run(mesh_->numLocalElements());
+  computeElementForces(kernel, mesh_->numLocalElements());
   gatherSlots(mesh_->elementCornerGather(), cornerForces_, forceOwned);
 }
 

@@ -24,7 +24,7 @@ size_t bitwiseDifferences(const std::vector<double>& a, const std::vector<double
   return differ;
 }
 
-using Case = InterfaceCase<Kokkos::Serial>;
+using Case = InterfaceCase<fracas::ExecSpace>;
 
 // The library's path: computeInterfaceForces on its backend, on the case's arrays.
 void runLibrary(Case& c, int steps) {

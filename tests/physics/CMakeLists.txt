@@ -12,3 +12,5 @@ fracas_add_test(NAME test_bent_faults SOURCES test_bent_faults.cpp ${main} LABEL
 fracas_add_test(NAME test_contact SOURCES test_contact.cpp ${main} LABELS physics contact RANKS 1 2)
 fracas_add_test(NAME test_zone_sliding SOURCES test_zone_sliding.cpp ${main} LABELS physics contact interfaces RANKS 1 2)
 fracas_add_test(NAME test_cohesion_energy SOURCES test_cohesion_energy.cpp ${main} LABELS physics interfaces RANKS 1 2)
+fracas_add_test(NAME test_cst_block SOURCES test_cst_block.cpp ${main} LABELS unit)
+target_include_directories(test_cst_block PRIVATE ${PROJECT_SOURCE_DIR}/tests/portability)

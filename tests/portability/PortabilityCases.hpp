@@ -3,7 +3,7 @@
 // and the slot gather, interface tractions with the damage update, contact pairs), fed with the same seeded
 // random data on any execution space, run on that space, and its outputs copied to host vectors to compare.
 #include "fracas/contact/ContactKernel.hpp"
-#include "fracas/elasticity/CstKernel.hpp"
+#include "fracas/elasticity/CstBlockKernel.hpp"
 #include "fracas/SlotGather.hpp"
 #include "fracas/interfaces/InterfaceBlockKernel.hpp"
 
@@ -44,6 +44,8 @@ struct ElementCase {
   Nodal u, v, force;
   Kokkos::View<double* [2], Mem> corners;
   Kokkos::View<int*, Mem> offsets, slots;
+  Kokkos::View<double*, Mem> elementDamping;  // per element beta [s]; empty: the constants'
+  bool each = false;                          // every element through CstForceKernel, not the blocks
 
   ElementCase(int nx, int ny, unsigned seed) {
     std::mt19937 random(seed);
@@ -112,11 +114,17 @@ struct ElementCase {
     Kokkos::deep_copy(slots, hs);
   }
 
-  void run() {
+  // The kernel of the case: stiffness damping 2.75 ms, or elementDamping's where it is set.
+  template <class NodalView = Nodal>
+  elasticity::CstForceKernel<ExecSpace, Mem, NodalView> kernel() const {
     const elasticity::ElasticConstants constants{3.24e10, 3.24e10, -5e7, -6e7, 1e7, 2.75e-3};
-    elasticity::CstForceKernel<ExecSpace, Mem, Nodal> kernel{elementNodes, gradN, area, u, v, constants, corners,
-                                                            viscousPower};
-    kernel.run(numElements);
+    return {elementNodes, gradN, area, u, v, constants, corners, viscousPower, elementDamping};
+  }
+  void run() {
+    if (each)
+      kernel().run(numElements);
+    else
+      elasticity::BlockedCstForces<ExecSpace, Mem, Nodal>::run(kernel(), numElements);
     gatherSlotsOn<ExecSpace>(offsets, slots, corners, force);
     Kokkos::fence();
   }

@@ -1,0 +1,13 @@
+#pragma once
+// The element forces on this build's backend, through the blocked kernel (CstBlockKernel.hpp, whose damped path
+// the loader picks for the CPU: AVX2 or the x86-64 baseline).
+#include "fracas/Module.hpp"
+#include "fracas/elasticity/CstKernel.hpp"
+
+namespace fracas::elasticity {
+
+using HostCstKernel = CstForceKernel<ExecSpace, MemSpace, ConstNodalView>;
+
+void computeElementForces(const HostCstKernel& kernel, int numElements);
+
+}  // namespace fracas::elasticity

@@ -1,0 +1,66 @@
+// The blocked element kernel (CstBlockKernel.hpp: eight elements at a time, the damped law vectorised) against
+// CstForceKernel one element at a time, on the same random perturbed grid: corner forces, viscous power and the
+// gathered nodal forces must be the same to the bit. The blocked kernel runs twice: built here for the x86-64
+// baseline alone (FRACAS_NO_CPU_CLONES), and as the library runs it (computeElementForces: the AVX2 clone on a CPU
+// that has AVX2). With damping in every element (every full block takes the vectorised path) and with damping in
+// a random 70 % of them (most blocks fall back to the element-by-element path).
+#define FRACAS_NO_CPU_CLONES
+#include "PortabilityCases.hpp"
+#include "fracas/elasticity/CstForces.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <string>
+
+using namespace fracas::portability;
+
+namespace {
+
+using Case = ElementCase<fracas::ExecSpace>;
+
+size_t bitwiseDifferences(const std::vector<double>& a, const std::vector<double>& b) {
+  size_t differ = a.size() == b.size() ? 0 : a.size() + b.size();
+  for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) differ += std::memcmp(&a[k], &b[k], sizeof(double)) != 0;
+  return differ;
+}
+
+void expectSame(const Case& a, const Case& b, const std::string& what) {
+  EXPECT_EQ(bitwiseDifferences(flatten(a.corners), flatten(b.corners)), 0u) << what << ": corner forces";
+  EXPECT_EQ(bitwiseDifferences(flatten(a.viscousPower), flatten(b.viscousPower)), 0u) << what << ": viscous power";
+  EXPECT_EQ(bitwiseDifferences(flatten(a.force), flatten(b.force)), 0u) << what << ": nodal forces";
+}
+
+// Beta 2.75 ms in a random share of the elements, 0 in the others.
+void dampSome(Case& c, double share, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  c.elementDamping = Kokkos::View<double*, Case::Mem>("element damping", c.numElements);
+  auto h = Kokkos::create_mirror_view(c.elementDamping);
+  for (int e = 0; e < c.numElements; ++e) h(e) = unit(random) < share ? 2.75e-3 : 0.0;
+  Kokkos::deep_copy(c.elementDamping, h);
+}
+
+void expectSamePaths(double dampedShare) {
+  Case each(61, 40, 7), blocked(61, 40, 7), library(61, 40, 7);  // 4880 elements: a partial last block
+  if (dampedShare < 1.0)
+    for (Case* c : {&each, &blocked, &library}) dampSome(*c, dampedShare, 3);
+  each.each = true;
+  each.run();
+  blocked.run();
+  fracas::elasticity::computeElementForces(library.kernel<fracas::ConstNodalView>(), library.numElements);
+  fracas::gatherSlotsOn<fracas::ExecSpace>(library.offsets, library.slots, library.corners, library.force);
+  Kokkos::fence();
+  expectSame(each, blocked, "blocked (baseline) against element by element");
+  expectSame(each, library, "library against element by element");
+  size_t powered = 0;
+  for (double p : flatten(each.viscousPower)) powered += p > 0.0;
+  EXPECT_GT(powered, static_cast<size_t>(0.5 * dampedShare * each.numElements));  // the damping acts
+}
+
+}  // namespace
+
+TEST(CstBlock, DampedEverywhereMatchesElementByElementBitwise) { expectSamePaths(1.0); }
+
+TEST(CstBlock, DampedInPartMatchesElementByElementBitwise) { expectSamePaths(0.7); }

@@ -48,8 +48,9 @@ struct BlockedInterfaceForces {
     return k.table(first).cohesive;
   }
 
-  // The elastic-range path of the four interfaces from i0 (AVX2 or baseline, CpuClones.hpp). Sets general[j] for an interface it leaves to the
-  // general path (an end beyond its elastic range, or broken), whose state and records it leaves as they were.
+  // The elastic-range path of the four interfaces from i0 (AVX2 or baseline, CpuClones.hpp). Sets general[j] for
+  // an interface it leaves to the general path (an end beyond its elastic range, or broken), whose state and
+  // records it leaves as they were.
   FRACAS_CPU_CLONES void intactBlock(const int i0, bool general[B]) const {
     const InterfaceLaw L = k.table(k.law(i0));
     const auto& s = k.s;
@@ -79,7 +80,8 @@ struct BlockedInterfaceForces {
       for (int e = 0; e < E; ++e) old[f][e] = s(q0 + e, f);
     bool leave[E];
     for (int e = 0; e < E; ++e)
-      leave[e] = (old[kDamage][e] >= 1.0) | (opening[e] > elasticI[e]) | (Kokkos::Experimental::fabs(slip[e]) > elasticII[e]);
+      leave[e] = (old[kDamage][e] >= 1.0) | (opening[e] > elasticI[e]) |
+                 (Kokkos::Experimental::fabs(slip[e]) > elasticII[e]);
     bool keep[E];
     for (int j = 0; j < B; ++j) general[j] = keep[2 * j] = keep[2 * j + 1] = leave[2 * j] | leave[2 * j + 1];
 

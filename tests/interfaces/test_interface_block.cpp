@@ -18,12 +18,6 @@ using namespace fracas::portability;
 
 namespace {
 
-size_t bitwiseDifferences(const std::vector<double>& a, const std::vector<double>& b) {
-  size_t differ = a.size() == b.size() ? 0 : a.size() + b.size();
-  for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) differ += std::memcmp(&a[k], &b[k], sizeof(double)) != 0;
-  return differ;
-}
-
 using Case = InterfaceCase<fracas::ExecSpace>;
 
 // The library's path: computeInterfaceForces on its backend, on the case's arrays.

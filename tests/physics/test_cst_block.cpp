@@ -20,12 +20,6 @@ namespace {
 
 using Case = ElementCase<fracas::ExecSpace>;
 
-size_t bitwiseDifferences(const std::vector<double>& a, const std::vector<double>& b) {
-  size_t differ = a.size() == b.size() ? 0 : a.size() + b.size();
-  for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) differ += std::memcmp(&a[k], &b[k], sizeof(double)) != 0;
-  return differ;
-}
-
 void expectSame(const Case& a, const Case& b, const std::string& what) {
   EXPECT_EQ(bitwiseDifferences(flatten(a.corners), flatten(b.corners)), 0u) << what << ": corner forces";
   EXPECT_EQ(bitwiseDifferences(flatten(a.viscousPower), flatten(b.viscousPower)), 0u) << what << ": viscous power";

@@ -9,7 +9,9 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -29,6 +31,13 @@ std::vector<double> flatten(const View& v) {
     }
   }
   return out;
+}
+
+// How many values of a and b differ in their bytes (so -0.0 against 0.0 counts); a different size counts all.
+inline size_t bitwiseDifferences(const std::vector<double>& a, const std::vector<double>& b) {
+  size_t differ = a.size() == b.size() ? 0 : a.size() + b.size();
+  for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) differ += std::memcmp(&a[k], &b[k], sizeof(double)) != 0;
+  return differ;
 }
 
 // A perturbed structured grid of nx x ny cells (two triangles each), h = 1 m, with random displacements and

@@ -5,6 +5,8 @@
 // the AVX2 clone on a CPU that has AVX2). Two mixes: one that drives most ends through damage and breaking (most
 // interfaces leave the blocked path), one that keeps most in the elastic range (most stay on it), with enough of
 // everything else (damage growth, sliding, rupture times) to cross over.
+// The test's kernels take non-const displacement views: other instantiations than the library's, so the two
+// builds of the blocked code never meet under one name.
 #define FRACAS_NO_CPU_CLONES
 #include "PortabilityCases.hpp"
 #include "fracas/interfaces/InterfaceForces.hpp"

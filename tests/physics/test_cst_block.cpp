@@ -4,6 +4,8 @@
 // baseline alone (FRACAS_NO_CPU_CLONES), and as the library runs it (computeElementForces: the AVX2 clone on a CPU
 // that has AVX2). With damping in every element (every full block takes the vectorised path) and with damping in
 // a random 70 % of them (most blocks fall back to the element-by-element path).
+// The test's kernels take non-const displacement views: other instantiations than the library's, so the two
+// builds of the blocked code never meet under one name.
 #define FRACAS_NO_CPU_CLONES
 #include "PortabilityCases.hpp"
 #include "fracas/elasticity/CstForces.hpp"

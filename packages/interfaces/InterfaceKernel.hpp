@@ -91,9 +91,10 @@ struct Geometry {
   }
 };
 
-// One evaluation of an interface, in any state: tractions at both ends into the slots, the state (damage, friction, work,
-// dissipation, rupture and break times) advanced. Work is the trapezoidal rule of each end's tractions;
-// dissipation is the law's own (cohesion psi0 dD, friction mu p d path), so quadrature errors stay out of it.
+// One evaluation of an interface, in any state: tractions at both ends into the slots, the state (damage,
+// friction, work, dissipation, rupture and break times) advanced. Work is the trapezoidal rule of each end's
+// tractions; dissipation is the law's own (cohesion psi0 dD, friction mu p d path), so quadrature errors stay out
+// of it.
 template <class MemSpace, class DisplacementView>
 struct InterfaceForceKernel {
   Geometry<MemSpace, DisplacementView> geo;

@@ -40,19 +40,36 @@ KOKKOS_INLINE_FUNCTION void loadElement(int e, const Nodes& nodes, const Gradien
   }
 }
 
+// G = (I if `identity`) + sum_a w_a (x) grad N_a of corner values w[a][i], summed over the corners in order: F from
+// the displacements, dF/dt from the velocities.
+KOKKOS_INLINE_FUNCTION void cornerGradient(const double (&w)[3][2], const double (&g)[3][2], bool identity,
+                                           double (&G)[2][2]) {
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      double f = (identity && i == j) ? 1.0 : 0.0;
+      for (int a = 0; a < 3; ++a) f += w[a][i] * g[a][j];
+      G[i][j] = f;
+    }
+}
+// The values of a nodal field at the corners n.
+template <class NodalView>
+KOKKOS_INLINE_FUNCTION void cornerValues(const int (&n)[3], const NodalView& field, double (&w)[3][2]) {
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < 2; ++i) w[a][i] = field(n[a], i);
+}
+// E = (F^T F - I) / 2.
+KOKKOS_INLINE_FUNCTION void greenLagrange(const double (&F)[2][2], double (&E)[3]) {
+  E[0] = 0.5 * (F[0][0] * F[0][0] + F[1][0] * F[1][0] - 1.0);
+  E[1] = 0.5 * (F[0][1] * F[0][1] + F[1][1] * F[1][1] - 1.0);
+  E[2] = 0.5 * (F[0][0] * F[0][1] + F[1][0] * F[1][1]);
+}
 template <class NodalView>
 KOKKOS_INLINE_FUNCTION ElementStrain elementStrain(const double (&g)[3][2], const int (&n)[3], const NodalView& u) {
   ElementStrain s;
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) {
-      double f = (i == j) ? 1.0 : 0.0;
-      for (int a = 0; a < 3; ++a) f += u(n[a], i) * g[a][j];
-      s.F[i][j] = f;
-    }
-  const auto& F = s.F;
-  s.E[0] = 0.5 * (F[0][0] * F[0][0] + F[1][0] * F[1][0] - 1.0);
-  s.E[1] = 0.5 * (F[0][1] * F[0][1] + F[1][1] * F[1][1] - 1.0);
-  s.E[2] = 0.5 * (F[0][0] * F[0][1] + F[1][0] * F[1][1]);
+  double w[3][2];
+  cornerValues(n, u, w);
+  cornerGradient(w, g, true, s.F);
+  greenLagrange(s.F, s.E);
   return s;
 }
 
@@ -79,6 +96,29 @@ KOKKOS_INLINE_FUNCTION void firstPiola(const double (&F)[2][2], const double (&S
   P[1][1] = F[1][0] * S[2] + F[1][1] * S[1];
 }
 
+// Stiffness damping: S += beta (lambda tr(Edot) I + 2 mu Edot), Edot = sym(F^T dF/dt); returns the viscous power
+// of the element (area A) [W/m].
+KOKKOS_INLINE_FUNCTION double addViscousStress(const ElasticConstants& c, const double (&F)[2][2],
+                                               const double (&Fdot)[2][2], double beta, double A, double (&S)[3]) {
+  const double Edot[3] = {F[0][0] * Fdot[0][0] + F[1][0] * Fdot[1][0], F[0][1] * Fdot[0][1] + F[1][1] * Fdot[1][1],
+                          0.5 * (F[0][0] * Fdot[0][1] + F[1][0] * Fdot[1][1] + Fdot[0][0] * F[0][1] +
+                                 Fdot[1][0] * F[1][1])};
+  double Sv[3];
+  hookeStress(c, Edot, Sv);
+  for (int k = 0; k < 3; ++k) S[k] += beta * Sv[k];
+  return A * beta * (Sv[0] * Edot[0] + Sv[1] * Edot[1] + 2.0 * Sv[2] * Edot[2]);
+}
+// f_a = -A P grad N_a, P = F S.
+KOKKOS_INLINE_FUNCTION void elementCornerForces(const double (&F)[2][2], const double (&S)[3], const double (&g)[3][2],
+                                                double A, double (&f)[3][2]) {
+  double P[2][2];
+  firstPiola(F, S, P);
+  for (int a = 0; a < 3; ++a) {
+    f[a][0] = -A * (P[0][0] * g[a][0] + P[0][1] * g[a][1]);
+    f[a][1] = -A * (P[1][0] * g[a][0] + P[1][1] * g[a][1]);
+  }
+}
+
 template <class ExecSpace, class MemSpace, class ConstNodalView>
 struct CstForceKernel {
   using Slots = Kokkos::View<double* [2], MemSpace>;
@@ -102,30 +142,16 @@ struct CstForceKernel {
     referenceStateStress(constants, s.E, S);
     const double beta = elementDamping.extent(0) ? elementDamping(e) : constants.stiffnessDamping;
     if (beta > 0.0) {
-      // dE/dt = sym(F^T dF/dt)
-      double Fdot[2][2];
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j) {
-          double f = 0.0;
-          for (int a = 0; a < 3; ++a) f += v(n[a], i) * g[a][j];
-          Fdot[i][j] = f;
-        }
-      const auto& F = s.F;
-      const double Edot[3] = {F[0][0] * Fdot[0][0] + F[1][0] * Fdot[1][0], F[0][1] * Fdot[0][1] + F[1][1] * Fdot[1][1],
-                              0.5 * (F[0][0] * Fdot[0][1] + F[1][0] * Fdot[1][1] + Fdot[0][0] * F[0][1] +
-                                     Fdot[1][0] * F[1][1])};
-      double Sv[3];
-      hookeStress(constants, Edot, Sv);
-      for (int k = 0; k < 3; ++k) S[k] += beta * Sv[k];
-      viscousPower(e) = area(e) * beta *
-                        (Sv[0] * Edot[0] + Sv[1] * Edot[1] + 2.0 * Sv[2] * Edot[2]);
+      double w[3][2], Fdot[2][2];
+      cornerValues(n, v, w);
+      cornerGradient(w, g, false, Fdot);
+      viscousPower(e) = addViscousStress(constants, s.F, Fdot, beta, area(e), S);
     }
-    double P[2][2];
-    firstPiola(s.F, S, P);
-    const double A = area(e);
+    double f[3][2];
+    elementCornerForces(s.F, S, g, area(e), f);
     for (int a = 0; a < 3; ++a) {
-      cornerForces(3 * e + a, 0) = -A * (P[0][0] * g[a][0] + P[0][1] * g[a][1]);
-      cornerForces(3 * e + a, 1) = -A * (P[1][0] * g[a][0] + P[1][1] * g[a][1]);
+      cornerForces(3 * e + a, 0) = f[a][0];
+      cornerForces(3 * e + a, 1) = f[a][1];
     }
   }
 

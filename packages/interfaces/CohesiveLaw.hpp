@@ -81,6 +81,19 @@ struct CohesiveTraction {
   double shear;   // along the slip direction's sign
 };
 
+// The cohesive tractions at damage D (already updated): (1 - D) times the elastic curves. No branch but selects,
+// so that the blocked kernel (InterfaceBlockKernel.hpp) vectorises it.
+KOKKOS_INLINE_FUNCTION CohesiveTraction cohesiveTractionAt(const CohesiveMode& I, const CohesiveMode& II,
+                                                           double opening, double slip, double damage) {
+  const double magnitude = slip < 0.0 ? -slip : slip;
+  const double remaining = 1.0 - damage;
+  CohesiveTraction t;
+  t.normal = opening > 0.0 ? remaining * I.strength * cohesiveShape(opening / I.elastic) : 0.0;
+  const double shear = remaining * II.strength * cohesiveShape(magnitude / II.elastic);
+  t.shear = slip < 0.0 ? -shear : shear;
+  return t;
+}
+
 // Cohesive tractions for opening `opening` (> 0 opens) and slip `slip` of an interface whose modes are I and II
 // (tensileMode, shearMode of its size h: an interface's constants, computed once); updates D.
 KOKKOS_INLINE_FUNCTION CohesiveTraction cohesiveTraction(const CohesiveMode& I, const CohesiveMode& II,
@@ -92,12 +105,7 @@ KOKKOS_INLINE_FUNCTION CohesiveTraction cohesiveTraction(const CohesiveMode& I, 
     state.damage = d < 1.0 ? d : 1.0;
     state.damageType = dI / d;
   }
-  const double remaining = 1.0 - state.damage;
-  CohesiveTraction t;
-  t.normal = opening > 0.0 ? remaining * I.strength * cohesiveShape(opening / I.elastic) : 0.0;
-  const double shear = remaining * II.strength * cohesiveShape(magnitude / II.elastic);
-  t.shear = slip < 0.0 ? -shear : shear;
-  return t;
+  return cohesiveTractionAt(I, II, opening, slip, state.damage);
 }
 // The same for an interface of size h.
 KOKKOS_INLINE_FUNCTION CohesiveTraction cohesiveTraction(const CohesiveParameters& p, double h, double opening,

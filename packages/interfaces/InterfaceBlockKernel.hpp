@@ -1,13 +1,13 @@
 #pragma once
-// The interface forces in blocks of four interfaces (eight ends), with the common case written without branches
-// so that the compiler advances several ends with one vector instruction. The common case: an interface with
+// The interface forces in blocks of four interfaces (eight ends), the common case in a loop over the ends that
+// the compiler vectorises, so that one instruction advances several ends. The common case: an interface with
 // cohesion whose two ends stay inside the elastic range (no damage growth in this evaluation, D < 1), the state of
 // almost every interface of a damage zone at almost every step. Any other interface (a fault's, one damaging or
 // broken, a block of mixed laws, the last partial block) goes through InterfaceForceKernel's general path.
-// Both paths evaluate the same expressions in the same order, so the results are the same to the bit whichever
-// path an interface takes (tests/interfaces/test_interface_block.cpp checks it on random states).
-// Three phases per block: gather into per-end arrays, the law on the arrays (no branches, no memory but the
-// arrays), store back; the end state is column-major (EndStateView), so each field of the eight ends is one run.
+// Both paths call the same law (CohesiveLaw.hpp) and sum the work in the same order, so the results are the same
+// to the bit whichever path an interface takes (tests/interfaces/test_interface_block.cpp checks it on random states).
+// Three phases per block: gather into per-end arrays, the law on the arrays (no memory but the arrays), store
+// back; the end state is column-major (EndStateView), so each field of the eight ends is one run.
 #include "fracas/CpuClones.hpp"
 #include "fracas/interfaces/InterfaceKernel.hpp"
 
@@ -85,60 +85,41 @@ struct BlockedInterfaceForces {
     bool keep[E];
     for (int j = 0; j < B; ++j) general[j] = keep[2 * j] = keep[2 * j + 1] = leave[2 * j] | leave[2 * j + 1];
 
-    // The law (CohesiveLaw.hpp: cohesiveTraction with D_I = D_II = 0, contactPressure, frictionTraction,
-    // frictionHeat; InterfaceForceKernel: work, slip rate, slot forces), every end, no branches: both sides of a
-    // choice are computed, divisions included, so the compiler may turn the choice into a vector select.
+    // The law of CohesiveLaw.hpp on every end (cohesiveTractionAt: D does not grow in the elastic range,
+    // contactPressure, frictionTraction, frictionHeat), then InterfaceForceKernel's work, slip rate and slot forces.
+    // Its choices are selects once inlined (the build has no trapping math), so the compiler vectorises the loop
+    // in the AVX2 clone; the baseline clone keeps some branches, which measured no slower than its 2-wide vectors.
     double next[kNumEndFields][E], heat[E], force[4][E];
     for (int e = 0; e < E; ++e) {
       const double w = 0.5 * h[e];
-      const double damage = old[kDamage][e], magnitude = slip[e] < 0.0 ? -slip[e] : slip[e];
-      const double remaining = 1.0 - damage;
-      const double xI = opening[e] / elasticI[e], xII = magnitude / elasticII[e];
-      const double shapeI = xI >= 1.0 ? 1.0 : xI * (2.0 - xI), shapeII = xII >= 1.0 ? 1.0 : xII * (2.0 - xII);
-      const double cohesiveNormal = opening[e] > 0.0 ? remaining * L.cohesion.tensileStrength * shapeI : 0.0;
-      const double shearMagnitude = remaining * L.cohesion.cohesion * shapeII;
-      const double cohesiveShear = slip[e] < 0.0 ? -shearMagnitude : shearMagnitude;
-      const double overlapPressure = -opening[e] * L.cohesion.penalty / h[e];
-      const double p = opening[e] < 0.0 ? overlapPressure : 0.0;
-      const double pressure = p > 0.0 ? p : 0.0;
-      const double path0 = old[kPath][e], stick0 = old[kStick][e];
-      const double increment = slip[e] - old[kLastSlip][e];
-      const double trial = stiffness[e] * (stick0 + increment);
-      const double slipWeakened0 = path0 / L.criticalSlip;
-      const double weakened0 = path0 < L.criticalSlip ? slipWeakened0 : 1.0;
-      const double strength = (fs[e] - (fs[e] - L.dynamicFriction) * weakened0) * pressure;
-      const bool sticks = (trial < 0.0 ? -trial : trial) <= strength;
-      const double slidStick = (trial < 0.0 ? -strength : strength) / stiffness[e];
-      const double slid = stick0 + increment - slidStick;
-      const double slidPath = path0 + (slid < 0.0 ? -slid : slid);
-      const double slipWeakened1 = slidPath / L.criticalSlip;
-      const double weakened1 = slidPath < L.criticalSlip ? slipWeakened1 : 1.0;
-      const double slidFriction =
-          (fs[e] - (fs[e] - L.dynamicFriction) * weakened1) * pressure * (trial < 0.0 ? -1.0 : 1.0);
-      const double friction = sticks ? trial : slidFriction;
-      const double path1 = sticks ? path0 : slidPath;
+      const CohesiveMode I{L.cohesion.tensileStrength, elasticI[e], 0.0}, II{L.cohesion.cohesion, elasticII[e], 0.0};
+      const CohesiveTraction c = cohesiveTractionAt(I, II, opening[e], slip[e], old[kDamage][e]);
+      const double p = contactPressure(L.cohesion.penalty, h[e], opening[e]);
+      const double path0 = old[kPath][e], increment = slip[e] - old[kLastSlip][e];
+      const FrictionParameters fp{fs[e], L.dynamicFriction, L.criticalSlip, 0.0};  // the stiffness is a constant
+      FrictionState fst{old[kStick][e], path0, old[kLastSlip][e]};
+      double strength;
+      const double friction = frictionTraction(fp, stiffness[e], slip[e], p, fst, strength);
       const double lastFriction = old[kLastFriction][e];
-      const double before = lastFriction * friction >= 0.0 ? Kokkos::Experimental::fabs(lastFriction) : 0.0;
-      const double start = before > strength ? before : strength;
-      heat[e] = path1 > path0 ? w * (0.5 * (start + Kokkos::Experimental::fabs(friction)) * (path1 - path0)) : 0.0;
-      const double sigma = cohesiveNormal - p;
+      heat[e] = w * frictionHeat(strength, path0, fst.path, lastFriction, friction);
+      const double sigma = c.normal - p;
       const double dOpening = opening[e] - old[kLastOpening][e];
-      next[kDamage][e] = damage;
-      next[kStick][e] = sticks ? stick0 + increment : slidStick;
-      next[kPath][e] = path1 > path0 ? path1 : path0;
+      next[kDamage][e] = old[kDamage][e];
+      next[kStick][e] = fst.stick;
+      next[kPath][e] = fst.path > path0 ? fst.path : path0;
       next[kLastSlip][e] = slip[e];
       next[kLastOpening][e] = opening[e];
       next[kLastNormal][e] = sigma;
-      next[kLastCohesiveShear][e] = cohesiveShear;
+      next[kLastCohesiveShear][e] = c.shear;
       next[kLastFriction][e] = friction;
       next[kWorkNormal][e] = old[kWorkNormal][e] + w * 0.5 * (old[kLastNormal][e] + sigma) * dOpening;
       next[kWorkCohesiveShear][e] =
-          old[kWorkCohesiveShear][e] + w * 0.5 * (old[kLastCohesiveShear][e] + cohesiveShear) * increment;
+          old[kWorkCohesiveShear][e] + w * 0.5 * (old[kLastCohesiveShear][e] + c.shear) * increment;
       next[kWorkFriction][e] = old[kWorkFriction][e] + w * 0.5 * (lastFriction + friction) * increment;
       const double rate = increment / k.dt;
       next[kSlipRate][e] = k.dt > 0.0 ? rate : 0.0;
       // The traction resists opening and slip: it pulls A towards B and B back.
-      const double shear = cohesiveShear + friction;
+      const double shear = c.shear + friction;
       force[0][e] = w * (sigma * nx[e] + shear * tx[e]);
       force[1][e] = w * (sigma * ny[e] + shear * ty[e]);
       force[2][e] = -force[0][e];

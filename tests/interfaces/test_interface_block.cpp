@@ -49,7 +49,8 @@ void expectSamePaths(int count, unsigned seed, const InterfaceMix& mix, int step
   expectSame(each, library, "library against general");
 }
 
-// Ends still undamaged on an interface with cohesion: those the blocked path carried through every step.
+// Ends still undamaged on an interface with cohesion: almost all of them went through the blocked path at every
+// step (the others lie in mixed-law blocks or the last partial block).
 size_t intactEnds(const Case& c) {
   const auto state = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.state);
   const auto law = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.law);

@@ -12,5 +12,6 @@ target_sources(fracas PRIVATE
   fracas/MpiStart.cpp
   fracas/ModuleRegistry.cpp
   fracas/ExplicitIntegrator.cpp
+  fracas/MultiRateStep.cpp
   fracas/VerletUpdates.cpp
 )

@@ -93,6 +93,7 @@ void writeSummary(const std::string& path, const Scene& scene, double wallSecond
       << "  \"elements\": " << mesh.numGlobalElements() << ",\n"
       << "  \"time_step_s\": " << jsonNumber(dt) << ",\n"
       << "  \"stable_time_step_s\": " << jsonNumber(scene.stableLimit().dt) << ",\n"
+      << "  \"substeps\": " << scene.integrator().substeps() << ",\n"
       << "  \"steps\": " << scene.integrator().stepCount() << ",\n"
       << "  \"steps_this_run\": " << stepsRun << ",\n"
       << "  \"simulated_time_s\": " << jsonNumber(scene.integrator().time()) << ",\n"

@@ -1,5 +1,7 @@
 #include "fracas/driver/Scene.hpp"
 
+#include "fracas/driver/TimeStepChoice.hpp"
+
 #include "fracas/Backend.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"
@@ -107,16 +109,9 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
     throw InputError(msg.str());
   }
   const auto& time = settings_.time;
-  double dt = time.timeStep;
-  if (dt == 0.0) {
-    // The automatic step lands exactly on the end time.
-    dt = time.endTime / std::ceil(time.endTime / (time.safetyFactor * stable_.dt));
-  } else if (dt > stable_.dt && !time.forceTimeStep) {
-    std::ostringstream msg;
-    msg << "'Time step' in Scene->Time = " << dt << " s exceeds the stable limit " << stable_.dt << " s ("
-        << stable_.reason << "); use a smaller step, 0 for automatic, or set 'Force time step' to true";
-    throw InputError(msg.str());
-  }
+  stableWithoutSprings_ = integrator_->stableTimeStepWithoutSprings();
+  const TimeStepChoice choice = chooseTimeStep(time, stable_, stableWithoutSprings_);
+  const double dt = choice.dt;
   const double steps = std::ceil(time.endTime / dt - 1e-9);
   if (!(steps <= maxSteps)) {
     std::ostringstream msg;
@@ -127,6 +122,7 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
   }
   numSteps_ = static_cast<long>(steps);
   integrator_->setTimeStep(dt);
+  if (time.substeps != 1) integrator_->setSubsteps(choice.substeps);
 
   for (const auto& name : settings_.output.fields) {
     const FieldEntry* f = registry_.find(name);
@@ -171,8 +167,15 @@ void Scene::printDerived(std::ostream& out) const {
       << " (" << quality_.worstCentroid[0] << ", " << quality_.worstCentroid[1] << ")\n"
       << "c_p, c_s         " << material_.pWaveSpeed() << ", " << material_.sWaveSpeed() << " m/s\n"
       << "stable dt        " << stable_.dt << " s (" << stable_.reason << ")\n"
-      << "time step        " << dt << " s (" << dt / stable_.dt << " of stable)\n"
-      << "end time         " << settings_.time.endTime << " s\n"
+      << "time step        " << dt << " s (" << dt / stable_.dt << " of stable)\n";
+  if (integrator_->multiRate()) {
+    const int m = integrator_->substeps();
+    out << "multi-rate       " << m << " substeps of " << dt / m << " s (" << dt / m / stable_.dt
+        << " of stable) for the springs and their elements; the step is " << dt / stableWithoutSprings_.dt
+        << " of the limit without springs, " << stableWithoutSprings_.dt << " s (" << stableWithoutSprings_.reason
+        << ")\n";
+  }
+  out << "end time         " << settings_.time.endTime << " s\n"
       << "steps            " << numSteps_ << "\n"
       << "modules          ";
   for (size_t i = 0; i < moduleNames_.size(); ++i) out << (i ? ", " : "") << moduleNames_[i];

@@ -49,7 +49,7 @@ class Scene {
   StateRegistry registry_;
   std::unique_ptr<Discretization> mesh_;
   std::unique_ptr<ExplicitIntegrator> integrator_;
-  TimeStepLimit stable_;
+  TimeStepLimit stable_, stableWithoutSprings_;
   long numSteps_ = 0;
   std::vector<std::string> moduleNames_;
   std::vector<std::string> record_;

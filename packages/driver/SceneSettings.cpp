@@ -34,6 +34,12 @@ Teuchos::ParameterList timeValidParameters() {
   params::addDouble(valid, "Safety factor", 0.7, "-", "Fraction of the stable limit used by the automatic step.",
                     1e-6, 1.0);
   params::addBool(valid, "Force time step", false, "Run with Time step even if it exceeds the stable limit.");
+  params::addInt(valid, "Substeps", 1,
+                 "Multi-rate stepping: the penalty springs (damage zone, interface and penalty faults, contact) and "
+                 "the elements that touch them take this many short steps within each step of the rest of the mesh, "
+                 "whose step (Time step, Safety factor) is then limited by the elements alone. 1: one step for all; "
+                 "0: as many as the springs need.",
+                 0, 100000);
   return valid;
 }
 
@@ -103,7 +109,7 @@ SceneSettings parseSceneSettings(Teuchos::ParameterList& scene) {
   auto& time = scene.sublist("Time");
   params::validate(time, timeValidParameters(), "Scene->Time");
   s.time = {time.get<double>("End time"), time.get<double>("Time step"), time.get<double>("Safety factor"),
-            time.get<bool>("Force time step")};
+            time.get<bool>("Force time step"), time.get<int>("Substeps")};
   if (!(s.time.endTime > 0.0)) throw InputError("'End time' in Scene->Time must be positive");
 
   auto& output = scene.sublist("Output");

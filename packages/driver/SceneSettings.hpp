@@ -13,6 +13,7 @@ struct TimeSettings {
   double timeStep;      // [s], 0: automatic
   double safetyFactor;  // fraction of the stable step used when automatic
   bool forceTimeStep;   // accept a user step above the stable limit
+  int substeps;         // multi-rate stepping's short steps per step; 1: off, 0: automatic
 };
 
 struct OutputSettings {

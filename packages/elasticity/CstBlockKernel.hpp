@@ -37,6 +37,15 @@ struct BlockedCstForces {
                          BlockedCstForces{kernel, numElements});
   }
 
+  // Only the blocks listed (multi-rate stepping: those holding an element of one rate).
+  static void runBlocks(const CstForceKernel<ExecSpace, MemSpace, ConstNodalView>& kernel, int numElements,
+                        const Kokkos::View<const int*, MemSpace>& blocks) {
+    const BlockedCstForces forces{kernel, numElements};
+    Kokkos::parallel_for(
+        "fracas::cst_forces_listed", Kokkos::RangePolicy<ExecSpace>(0, blocks.extent(0)),
+        KOKKOS_LAMBDA(const int i) { forces(blocks(i)); });
+  }
+
  private:
   FRACAS_CPU_CLONES void dampedBlock(const int e0) const {
     // Per-element values with the element index last, so that each is one run over the block.

@@ -1,6 +1,5 @@
 #include "fracas/elasticity/ElasticityModule.hpp"
 
-#include "fracas/elasticity/CstForces.hpp"
 #include "fracas/elasticity/ElementFrequency.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Gather.hpp"
@@ -156,35 +155,73 @@ void ElasticityModule::addNodalDamping(Kokkos::View<double* [3], MemSpace> dampi
 
 TimeStepLimit ElasticityModule::stableTimeStep() const { return limit_; }
 
+HostCstKernel ElasticityModule::kernel(const StepState& state) const {
+  return {mesh_->elementNodes(), geometry_.gradN, geometry_.area, state.displacementOverlap,
+          state.velocityOverlap, constants_,      cornerForces_,  viscousPower_,  elementDamping_};
+}
+
 void ElasticityModule::addForces(const StepState& state, NodalView forceOwned) {
-  CstForceKernel<ExecSpace, MemSpace, ConstNodalView> kernel{
-      mesh_->elementNodes(), geometry_.gradN, geometry_.area, state.displacementOverlap,
-      state.velocityOverlap, constants_,      cornerForces_,  viscousPower_,  elementDamping_};
-  computeElementForces(kernel, mesh_->numLocalElements());
+  computeElementForces(kernel(state), mesh_->numLocalElements());
   gatherSlots(mesh_->elementCornerGather(), cornerForces_, forceOwned);
 }
 
 void ElasticityModule::accumulate(const StepState& state) {
-  const double dt = state.dt;
-  if (damping_.stiffnessProportional > 0.0) {
-    const auto owned = mesh_->ownedElements();
-    const auto power = viscousPower_;
-    const auto dissipation = viscousDissipation_;
+  if (damping_.stiffnessProportional > 0.0) accumulateViscous(state.dt, nullptr);
+  if (damping_.massProportional > 0.0) accumulateMassDamping(state, nullptr);
+}
+
+void ElasticityModule::splitRates(const Kokkos::View<const char*, MemSpace>& fastOverlapNodes) {
+  rates_ = splitElementsByRate(*mesh_, fastOverlapNodes);
+}
+
+void ElasticityModule::addForcesAt(StepRate rate, const StepState& state, NodalView forceOwned) {
+  const RateElements& share = rate == StepRate::Fast ? rates_.fast : rates_.slow;
+  // A block that holds elements of both rates is computed at both; each gather sums only its own rate's nodes.
+  computeElementForces(kernel(state), mesh_->numLocalElements(), share.blocks);
+  gatherSlots(share.gather, cornerForces_, forceOwned);
+}
+
+void ElasticityModule::accumulateAt(StepRate rate, const StepState& state) {
+  const RateElements& share = rate == StepRate::Fast ? rates_.fast : rates_.slow;
+  if (damping_.stiffnessProportional > 0.0) accumulateViscous(state.dt, &share.dissipating);
+  if (damping_.massProportional > 0.0) accumulateMassDamping(state, &share.nodes);
+}
+
+void ElasticityModule::accumulateViscous(double dt, const Kokkos::View<int*, MemSpace>* positions) const {
+  const auto owned = mesh_->ownedElements();
+  const auto power = viscousPower_;
+  const auto dissipation = viscousDissipation_;
+  if (!positions) {
     Kokkos::parallel_for(
         "fracas::accumulate_viscous", Kokkos::RangePolicy<ExecSpace>(0, owned.extent(0)),
         KOKKOS_LAMBDA(const int k) { dissipation(k) += dt * power(owned(k)); });
+    return;
   }
-  if (damping_.massProportional > 0.0) {
-    const double alpha = damping_.massProportional;
-    const auto mass = mass_;
-    const auto v = state.velocityOwned;
-    const auto dissipation = massDampingDissipation_;
-    Kokkos::parallel_for(
-        "fracas::accumulate_mass_damping", Kokkos::RangePolicy<ExecSpace>(0, mass.extent(0)),
-        KOKKOS_LAMBDA(const int i) {
-          dissipation(i) += dt * alpha * mass(i) * (v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1));
-        });
+  const auto listed = *positions;
+  Kokkos::parallel_for(
+      "fracas::accumulate_viscous_listed", Kokkos::RangePolicy<ExecSpace>(0, listed.extent(0)),
+      KOKKOS_LAMBDA(const int j) {
+        const int k = listed(j);
+        dissipation(k) += dt * power(owned(k));
+      });
+}
+
+void ElasticityModule::accumulateMassDamping(const StepState& state, const Kokkos::View<int*, MemSpace>* nodes) const {
+  const double dt = state.dt, alpha = damping_.massProportional;
+  const auto mass = mass_;
+  const auto v = state.velocityOwned;
+  const auto dissipation = massDampingDissipation_;
+  const auto add = KOKKOS_LAMBDA(const int i) {
+    dissipation(i) += dt * alpha * mass(i) * (v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1));
+  };
+  if (!nodes) {
+    Kokkos::parallel_for("fracas::accumulate_mass_damping", Kokkos::RangePolicy<ExecSpace>(0, mass.extent(0)), add);
+    return;
   }
+  const auto listed = *nodes;
+  Kokkos::parallel_for(
+      "fracas::accumulate_mass_damping_listed", Kokkos::RangePolicy<ExecSpace>(0, listed.extent(0)),
+      KOKKOS_LAMBDA(const int j) { add(listed(j)); });
 }
 
 void ElasticityModule::addEnergy(const StepState& state, EnergyLedger& ledger) const {

@@ -8,7 +8,8 @@
 //                           shortens the stable step to 2/w (sqrt(1 + xi^2) - xi), xi = beta w / 2; with
 //                           "Stiffness damping half width" > 0 it acts only in the elements whose centroid lies
 //                           within that distance of the mesh lines (the faults), and only they shorten the step.
-#include "fracas/elasticity/CstKernel.hpp"
+#include "fracas/elasticity/CstForces.hpp"
+#include "fracas/elasticity/ElementRates.hpp"
 #include "fracas/Module.hpp"
 
 #include <Teuchos_ParameterList.hpp>
@@ -44,6 +45,11 @@ class ElasticityModule : public Module {
   bool needsOverlapVelocity() const override { return damping_.stiffnessProportional > 0.0; }
   void addForces(const StepState& state, NodalView forceOwned) override;
   void accumulate(const StepState& state) override;
+  // Multi-rate stepping: each rate computes the elements that touch its nodes (ElementRates.hpp).
+  StepRate stepRate() const override { return StepRate::Split; }
+  void splitRates(const Kokkos::View<const char*, MemSpace>& fastOverlapNodes) override;
+  void addForcesAt(StepRate rate, const StepState& state, NodalView forceOwned) override;
+  void accumulateAt(StepRate rate, const StepState& state) override;
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
 
   // Cauchy stress (xx, yy, xy) of the owned elements for the displacement `u` (overlap), entity-major.
@@ -53,6 +59,12 @@ class ElasticityModule : public Module {
   std::array<double, 3> cauchyStress(int localElement) const;
 
  private:
+  HostCstKernel kernel(const StepState& state) const;
+  // dissipation(k) += dt power(owned(k)) for the positions k listed, or for all of them.
+  void accumulateViscous(double dt, const Kokkos::View<int*, MemSpace>* positions) const;
+  // The same per node, for the owned nodes listed or all of them.
+  void accumulateMassDamping(const StepState& state, const Kokkos::View<int*, MemSpace>* nodes) const;
+
   DampingParameters damping_;
   const Discretization* mesh_ = nullptr;
   double density_ = 0.0;
@@ -66,6 +78,7 @@ class ElasticityModule : public Module {
   Kokkos::View<double*, MemSpace> mass_;                // per owned node (for mass damping)
   ConstNodalView displacement_;                         // the integrator's overlap displacement
   TimeStepLimit limit_;
+  ElementRates rates_;  // multi-rate stepping only
 };
 
 }  // namespace fracas::elasticity

@@ -13,8 +13,6 @@ namespace fracas {
 
 namespace {
 
-NodalView nodal(MultiVector& mv) { return mv.getLocalViewDevice(Tpetra::Access::ReadWrite); }
-
 // A registry entry that saves and restores a nodal MultiVector.
 FieldEntry nodalField(const std::string& name, const std::string& unit, bool output, MultiVector& mv) {
   auto read = [&mv](std::vector<double>& values) {
@@ -85,12 +83,17 @@ ExplicitIntegrator::ExplicitIntegrator(const Discretization& mesh, std::vector<s
   if (n > 0 && !(minMass > 0.0)) throw InputError("a mesh node carries no mass (is it used by no element?)");
 }
 
-TimeStepLimit ExplicitIntegrator::stableTimeStep() const {
+TimeStepLimit ExplicitIntegrator::stableTimeStepWithoutSprings() const {
   TimeStepLimit smallest;
   for (const auto& m : modules_) {
     const TimeStepLimit limit = m->stableTimeStep();
     if (limit.dt < smallest.dt) smallest = limit;
   }
+  return smallest;
+}
+
+TimeStepLimit ExplicitIntegrator::stableTimeStep() const {
+  const TimeStepLimit smallest = stableTimeStepWithoutSprings();
   // Springs: omega^2 <= omega_others^2 + max_i(row_i / m_i), with omega_others = 2 / dt (conservative where the
   // other bound already includes damping).
   const LO n = mesh_.numOwnedNodes();
@@ -135,18 +138,6 @@ StepState ExplicitIntegrator::currentState() const {
   return s;
 }
 
-template <class Update>
-void ExplicitIntegrator::forEachNodeChunk(const Update& update) const {
-  const LO n = mesh_.numOwnedNodes();
-  constexpr int kNodesPerChunk = 512;  // one call of the update (CpuClones.hpp) per chunk
-  Kokkos::parallel_for(
-      "fracas::nodal_update", Kokkos::RangePolicy<ExecSpace>(0, (n + kNodesPerChunk - 1) / kNodesPerChunk),
-      KOKKOS_LAMBDA(const int chunk) {
-        const int begin = chunk * kNodesPerChunk, end = begin + kNodesPerChunk;
-        update(begin, end < n ? end : n);
-      });
-}
-
 void ExplicitIntegrator::refreshOverlap() {
   mesh_.importToOverlap(*u_, *uOverlap_);
   if (needOverlapVelocity_) mesh_.importToOverlap(*v_, *vOverlap_);
@@ -179,13 +170,17 @@ void ExplicitIntegrator::initialize() {
 void ExplicitIntegrator::restored() { refreshOverlap(); }
 
 size_t ExplicitIntegrator::nodalStateBytes() const {
-  size_t bytes = viewBytes(mass_, dashpots_);
+  size_t bytes = viewBytes(mass_, dashpots_, fastNodes_);
   for (const auto& vector : {u_, v_, a_, f_, uOverlap_, vOverlap_})
     if (!vector.is_null()) bytes += vector->getLocalLength() * vector->getNumVectors() * sizeof(double);
   return bytes;
 }
 
 void ExplicitIntegrator::step() {
+  if (multiRate_) {
+    multiRateStep();
+    return;
+  }
   const double dt = dt_;
   forEachNodeChunk(Drift(nodal(*u_), nodal(*v_), nodal(*a_), dt));
   refreshOverlap();

@@ -5,9 +5,18 @@
 //   (M + dt/2 C) v_new = M v + dt/2 f;  a = (f - C v_new) / M
 // where C holds the nodal dashpots (absorbing boundaries, mass damping), treated with the trapezoidal rule so
 // they never limit the time step. Modules are called in a fixed order.
+//
+// Multi-rate stepping (setSubsteps(m), after Belytschko's nodal partition): the fast nodes (those of an element
+// that touches a penalty spring) take m short steps h = dt / m within each step dt of the other, slow, nodes.
+// Every node sums all of its forces, each at its own rate: a fast node every short step (the elements that touch
+// it, the springs, the loads), a slow node once per step (its elements, the loads). In between, a slow node moves
+// at its half-step velocity, v + dt/2 a, which is the linear interpolation of its positions at the two ends of
+// the step that the fast nodes' elements see. With m = 1 this is the single-rate step, bit for bit.
 #include "fracas/Discretization.hpp"
 #include "fracas/EnergyLedger.hpp"
 #include "fracas/Module.hpp"
+
+#include <Tpetra_MultiVector.hpp>
 
 #include <memory>
 #include <vector>
@@ -24,8 +33,14 @@ class ExplicitIntegrator {
   // The smallest of the modules' limits, tightened by the modules' penalty springs (Module::addSpringStiffness).
   // Collective: the spring bound reduces over ranks.
   TimeStepLimit stableTimeStep() const;
+  // The limit without the springs: the long step's, in multi-rate stepping. Not collective.
+  TimeStepLimit stableTimeStepWithoutSprings() const;
   void setTimeStep(double dt) { dt_ = dt; }
   double timeStep() const { return dt_; }
+  // Multi-rate stepping with m >= 1 short steps per step (above); before initialize(). Collective.
+  void setSubsteps(int m);
+  int substeps() const { return substeps_; }
+  bool multiRate() const { return multiRate_; }
   // What the nodal state takes on this rank (u, v, a, f owned; u, v overlap; mass; dashpots).
   size_t nodalStateBytes() const;
 
@@ -50,20 +65,37 @@ class ExplicitIntegrator {
 
  private:
   void computeAccelerations(const StepState& state);
+  // Multi-rate stepping (MultiRateStep.cpp): the forces on the nodes of one rate, into f_, then their update.
+  void multiRateStep();
+  void addRateForces(StepRate rate, const StepState& state);
+  void updateRateVelocity(StepRate rate, double halfStep);
   void refreshOverlap();
   // Runs update(begin, end) over the owned nodes in chunks (VerletUpdates.hpp).
   template <class Update>
-  void forEachNodeChunk(const Update& update) const;
+  void forEachNodeChunk(const Update& update) const {
+    const LO n = mesh_.numOwnedNodes();
+    constexpr int kNodesPerChunk = 512;  // one call of the update (CpuClones.hpp) per chunk
+    Kokkos::parallel_for(
+        "fracas::nodal_update", Kokkos::RangePolicy<ExecSpace>(0, (n + kNodesPerChunk - 1) / kNodesPerChunk),
+        KOKKOS_LAMBDA(const int chunk) {
+          const int begin = chunk * kNodesPerChunk, end = begin + kNodesPerChunk;
+          update(begin, end < n ? end : n);
+        });
+  }
+  static NodalView nodal(MultiVector& mv) { return mv.getLocalViewDevice(Tpetra::Access::ReadWrite); }
 
   const Discretization& mesh_;
   std::vector<std::unique_ptr<Module>> modules_;
   bool needOverlapVelocity_ = false;
   bool hasDashpots_ = false;
+  bool multiRate_ = false;
+  int substeps_ = 1;
   double dt_ = 0.0, time_ = 0.0;
   long step_ = 0;
   Teuchos::RCP<MultiVector> u_, v_, a_, f_, uOverlap_, vOverlap_;
   Kokkos::View<double*, MemSpace> mass_;
   Kokkos::View<double* [3], MemSpace> dashpots_;
+  Kokkos::View<unsigned char*, MemSpace> fastNodes_;  // multi-rate stepping: 1 for a fast owned node, else 0
 };
 
 }  // namespace fracas

@@ -45,6 +45,15 @@ struct TimeStepLimit {
   std::string reason;
 };
 
+// Multi-rate stepping (Scene->Time->Substeps, ExplicitIntegrator.hpp): the nodes of the elements that touch a
+// penalty spring take several short steps within each long step of the other nodes.
+enum class StepRate {
+  Fast,   // penalty springs: forces and accumulate at every short step
+  Slow,   // the others (loads, dashpots, output): forces at both rates, as a function of the state alone (each
+          // rate keeps its own nodes' sums), accumulate once per long step
+  Split,  // elasticity: the elements that touch a node of a rate are computed at that rate
+};
+
 class Module {
  public:
   virtual ~Module() = default;
@@ -83,6 +92,14 @@ class Module {
                                  Kokkos::View<const double*, MemSpace> mass,
                                  Kokkos::View<const double* [3], MemSpace> dashpots) {}
   virtual bool hasCouplingForces() const { return false; }
+
+  // Multi-rate stepping. A module's rate; by default the modules with springs are fast. A Split module is told
+  // once which overlap nodes are fast, and then computes its forces and accumulates one rate at a time, in place
+  // of addForces and accumulate.
+  virtual StepRate stepRate() const { return springBoundReason().empty() ? StepRate::Slow : StepRate::Fast; }
+  virtual void splitRates(const Kokkos::View<const char*, MemSpace>& fastOverlapNodes) {}
+  virtual void addForcesAt(StepRate rate, const StepState& state, NodalView forceOwned) {}
+  virtual void accumulateAt(StepRate rate, const StepState& state) {}
 
   // Zeroes the prescribed components of owned velocities and accelerations.
   virtual void constrain(NodalView velocityOwned, NodalView accelerationOwned) const {}

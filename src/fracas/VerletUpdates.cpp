@@ -5,6 +5,19 @@
 namespace fracas {
 namespace {
 
+// One node's damped update: (m I + h C) v_new = m v + h f, a = (f - C v_new) / m.
+inline void dampedNode(double m, const double* c, double h, double vx, double vy, double fx, double fy, double& vxNew,
+                       double& vyNew, double& axNew, double& ayNew) {
+  const double cxx = c[0], cyy = c[1], cxy = c[2];
+  const double a11 = m + h * cxx, a22 = m + h * cyy, a12 = h * cxy;
+  const double r1 = m * vx + h * fx, r2 = m * vy + h * fy;
+  const double det = a11 * a22 - a12 * a12;
+  vxNew = (a22 * r1 - a12 * r2) / det;
+  vyNew = (a11 * r2 - a12 * r1) / det;
+  axNew = (fx - cxx * vxNew - cxy * vyNew) / m;
+  ayNew = (fy - cxy * vxNew - cyy * vyNew) / m;
+}
+
 // Plain restrict-qualified arrays: the form the vectoriser takes (it gives up on the same loops over members).
 FRACAS_CPU_CLONES void drift(int begin, int end, double dt, double h, double* __restrict ux, double* __restrict uy,
                              double* __restrict vx, double* __restrict vy, const double* __restrict ax,
@@ -17,21 +30,34 @@ FRACAS_CPU_CLONES void drift(int begin, int end, double dt, double h, double* __
   }
 }
 
+// The same where kicked[i] != 0; elsewhere only u += dt v.
+FRACAS_CPU_CLONES void partialDrift(int begin, int end, double dt, double h, double* __restrict ux,
+                                    double* __restrict uy, double* __restrict vx, double* __restrict vy,
+                                    const double* __restrict ax, const double* __restrict ay,
+                                    const unsigned char* __restrict kicked) {
+  for (int i = begin; i < end; ++i) {
+    vx[i] = kicked[i] ? vx[i] + h * ax[i] : vx[i];
+    ux[i] += dt * vx[i];
+    vy[i] = kicked[i] ? vy[i] + h * ay[i] : vy[i];
+    uy[i] += dt * vy[i];
+  }
+}
+
+FRACAS_CPU_CLONES void partialKick(int begin, int end, double h, double* __restrict vx, double* __restrict vy,
+                                   const double* __restrict ax, const double* __restrict ay,
+                                   const unsigned char* __restrict rate, unsigned char which) {
+  for (int i = begin; i < end; ++i) {
+    vx[i] = rate[i] == which ? vx[i] + h * ax[i] : vx[i];
+    vy[i] = rate[i] == which ? vy[i] + h * ay[i] : vy[i];
+  }
+}
+
 FRACAS_CPU_CLONES void dampedUpdate(int begin, int end, double h, double* __restrict vx, double* __restrict vy,
                                     double* __restrict ax, double* __restrict ay, const double* __restrict fx,
                                     const double* __restrict fy, const double* __restrict mass,
                                     const double* __restrict c) {
-  for (int i = begin; i < end; ++i) {
-    const double m = mass[i], cxx = c[3 * i], cyy = c[3 * i + 1], cxy = c[3 * i + 2];
-    const double a11 = m + h * cxx, a22 = m + h * cyy, a12 = h * cxy;
-    const double r1 = m * vx[i] + h * fx[i], r2 = m * vy[i] + h * fy[i];
-    const double det = a11 * a22 - a12 * a12;
-    const double vxNew = (a22 * r1 - a12 * r2) / det, vyNew = (a11 * r2 - a12 * r1) / det;
-    vx[i] = vxNew;
-    vy[i] = vyNew;
-    ax[i] = (fx[i] - cxx * vxNew - cxy * vyNew) / m;
-    ay[i] = (fy[i] - cxy * vxNew - cyy * vyNew) / m;
-  }
+  for (int i = begin; i < end; ++i)
+    dampedNode(mass[i], c + 3 * i, h, vx[i], vy[i], fx[i], fy[i], vx[i], vy[i], ax[i], ay[i]);
 }
 
 FRACAS_CPU_CLONES void undampedUpdate(int begin, int end, double h, double* __restrict vx, double* __restrict vy,
@@ -45,12 +71,55 @@ FRACAS_CPU_CLONES void undampedUpdate(int begin, int end, double h, double* __re
   }
 }
 
+// The two updates for the nodes with rate[i] == which only (multi-rate stepping); the others keep v and a.
+FRACAS_CPU_CLONES void partialDampedUpdate(int begin, int end, double h, double* __restrict vx, double* __restrict vy,
+                                           double* __restrict ax, double* __restrict ay, const double* __restrict fx,
+                                           const double* __restrict fy, const double* __restrict mass,
+                                           const double* __restrict c, const unsigned char* __restrict rate,
+                                           unsigned char which) {
+  for (int i = begin; i < end; ++i) {
+    double vxNew, vyNew, axNew, ayNew;
+    dampedNode(mass[i], c + 3 * i, h, vx[i], vy[i], fx[i], fy[i], vxNew, vyNew, axNew, ayNew);
+    const bool mine = rate[i] == which;
+    vx[i] = mine ? vxNew : vx[i];
+    vy[i] = mine ? vyNew : vy[i];
+    ax[i] = mine ? axNew : ax[i];
+    ay[i] = mine ? ayNew : ay[i];
+  }
+}
+
+FRACAS_CPU_CLONES void partialUndampedUpdate(int begin, int end, double h, double* __restrict vx,
+                                             double* __restrict vy, double* __restrict ax, double* __restrict ay,
+                                             const double* __restrict fx, const double* __restrict fy,
+                                             const double* __restrict mass, const unsigned char* __restrict rate,
+                                             unsigned char which) {
+  for (int i = begin; i < end; ++i) {
+    const bool mine = rate[i] == which;
+    const double axNew = fx[i] / mass[i], ayNew = fy[i] / mass[i];
+    ax[i] = mine ? axNew : ax[i];
+    vx[i] = mine ? vx[i] + h * axNew : vx[i];
+    ay[i] = mine ? ayNew : ay[i];
+    vy[i] = mine ? vy[i] + h * ayNew : vy[i];
+  }
+}
+
 }  // namespace
 
-void Drift::operator()(int begin, int end) const { drift(begin, end, dt, h, ux, uy, vx, vy, ax, ay); }
+void Drift::operator()(int begin, int end) const {
+  if (kicked)
+    partialDrift(begin, end, dt, h, ux, uy, vx, vy, ax, ay, kicked);
+  else
+    drift(begin, end, dt, h, ux, uy, vx, vy, ax, ay);
+}
+
+void Kick::operator()(int begin, int end) const { partialKick(begin, end, h, vx, vy, ax, ay, rate, which); }
 
 void VelocityUpdate::operator()(int begin, int end) const {
-  if (dashpots)
+  if (rate && dashpots)
+    partialDampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, dashpots, rate, which);
+  else if (rate)
+    partialUndampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, rate, which);
+  else if (dashpots)
     dampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, dashpots);
   else
     undampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass);

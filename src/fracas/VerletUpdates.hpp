@@ -6,32 +6,53 @@
 
 namespace fracas {
 
-// The first half: v += h a, then u += dt v (h = dt / 2).
+// Multi-rate stepping passes a per-node rate (1 fast, 0 slow, ExplicitIntegrator.hpp) to the partial forms.
+// The first half: v += h a, then u += dt v (h = dt / 2); with `kicked`, the kick only where kicked[i] != 0.
 struct Drift {
   double *ux, *uy, *vx, *vy;
   const double *ax, *ay;
   double dt, h;
+  const unsigned char* kicked;
 
-  Drift(NodalView u, NodalView v, ConstNodalView a, double step)
+  Drift(NodalView u, NodalView v, ConstNodalView a, double step, const unsigned char* kickedNodes = nullptr)
       : ux(u.data()), uy(u.data() + u.stride(1)), vx(v.data()), vy(v.data() + v.stride(1)), ax(a.data()),
-        ay(a.data() + a.stride(1)), dt(step), h(0.5 * step) {}
+        ay(a.data() + a.stride(1)), dt(step), h(0.5 * step), kicked(kickedNodes) {}
 
   // Nodes begin to end - 1.
   void operator()(int begin, int end) const;
 };
 
+// v += h a for the nodes with rate[i] == which.
+struct Kick {
+  double *vx, *vy;
+  const double *ax, *ay;
+  double h;
+  const unsigned char* rate;
+  unsigned char which;
+
+  Kick(NodalView v, ConstNodalView a, double halfStep, const unsigned char* rates, unsigned char whichRate)
+      : vx(v.data()), vy(v.data() + v.stride(1)), ax(a.data()), ay(a.data() + a.stride(1)), h(halfStep),
+        rate(rates), which(whichRate) {}
+
+  void operator()(int begin, int end) const;
+};
+
 // The second half, after the forces: with nodal dashpots C, (m I + h C) v_new = m v + h f and
-// a = (f - C v_new) / m; without, a = f / m and v += h a.
+// a = (f - C v_new) / m; without, a = f / m and v += h a. With `rate`, only for the nodes with rate[i] == which.
 struct VelocityUpdate {
   double *vx, *vy, *ax, *ay;
   const double *fx, *fy, *mass;
   const double* dashpots;  // (cxx, cyy, cxy) per node; null: none
   double h;
+  const unsigned char* rate;
+  unsigned char which;
 
   VelocityUpdate(NodalView v, NodalView a, ConstNodalView f, Kokkos::View<const double*, MemSpace> m,
-                 Kokkos::View<const double* [3], MemSpace> c, bool damped, double halfStep)
+                 Kokkos::View<const double* [3], MemSpace> c, bool damped, double halfStep,
+                 const unsigned char* rates = nullptr, unsigned char whichRate = 0)
       : vx(v.data()), vy(v.data() + v.stride(1)), ax(a.data()), ay(a.data() + a.stride(1)), fx(f.data()),
-        fy(f.data() + f.stride(1)), mass(m.data()), dashpots(damped ? c.data() : nullptr), h(halfStep) {}
+        fy(f.data() + f.stride(1)), mass(m.data()), dashpots(damped ? c.data() : nullptr), h(halfStep), rate(rates),
+        which(whichRate) {}
 
   // Nodes begin to end - 1.
   void operator()(int begin, int end) const;

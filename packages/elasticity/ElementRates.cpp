@@ -1,0 +1,67 @@
+#include "fracas/elasticity/ElementRates.hpp"
+
+#include "fracas/elasticity/CstBlockKernel.hpp"
+
+#include <string>
+#include <vector>
+
+namespace fracas::elasticity {
+
+namespace {
+
+template <class T>
+Kokkos::View<T*, MemSpace> deviceCopy(const char* label, const std::vector<T>& values) {
+  Kokkos::View<T*, MemSpace> view(std::string(label), values.size());
+  auto h = Kokkos::create_mirror_view(view);
+  for (size_t i = 0; i < values.size(); ++i) h(i) = values[i];
+  Kokkos::deep_copy(view, h);
+  return view;
+}
+
+// One rate's share, from the rate of every overlap node (1 fast) and the number of fast corners per element.
+RateElements rateShare(const Discretization& mesh, const std::vector<char>& nodeFast,
+                       const std::vector<int>& fastCorners, bool fast) {
+  const auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.elementCornerGather().offsets);
+  const auto slots = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.elementCornerGather().slots);
+  const auto owned = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.ownedElements());
+  const auto computes = [&](size_t e) { return fast ? fastCorners[e] > 0 : fastCorners[e] < 3; };
+  const auto dissipates = [&](size_t e) { return fast ? fastCorners[e] == 3 : fastCorners[e] < 3; };
+
+  RateElements share;
+  std::vector<int> blocks, gatherOffsets{0}, gatherSlots, dissipating, nodes;
+  for (size_t e = 0; e < fastCorners.size(); ++e) {
+    if (!computes(e)) continue;
+    ++share.computed;
+    const int block = static_cast<int>(e) / kBlockElements;
+    if (blocks.empty() || blocks.back() != block) blocks.push_back(block);
+  }
+  for (size_t i = 0; i + 1 < offsets.extent(0); ++i) {
+    if ((nodeFast[i] != 0) == fast) {
+      nodes.push_back(static_cast<int>(i));
+      for (LO k = offsets(i); k < offsets(i + 1); ++k) gatherSlots.push_back(slots(k));
+    }
+    gatherOffsets.push_back(static_cast<int>(gatherSlots.size()));
+  }
+  for (size_t k = 0; k < owned.extent(0); ++k)
+    if (dissipates(owned(k))) dissipating.push_back(static_cast<int>(k));
+  share.blocks = deviceCopy("rate blocks", blocks);
+  share.gather.offsets = deviceCopy<LO>("rate gather offsets", gatherOffsets);
+  share.gather.slots = deviceCopy<LO>("rate gather slots", gatherSlots);
+  share.dissipating = deviceCopy("rate dissipating elements", dissipating);
+  share.nodes = deviceCopy("rate nodes", nodes);
+  return share;
+}
+
+}  // namespace
+
+ElementRates splitElementsByRate(const Discretization& mesh, const Kokkos::View<const char*, MemSpace>& fastNodes) {
+  const auto elementNodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.elementNodes());
+  const auto fastHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fastNodes);
+  const std::vector<char> nodeFast(fastHost.data(), fastHost.data() + fastHost.extent(0));
+  std::vector<int> fastCorners(mesh.numLocalElements());
+  for (size_t e = 0; e < fastCorners.size(); ++e)
+    for (int a = 0; a < 3; ++a) fastCorners[e] += nodeFast[elementNodes(e, a)] != 0;
+  return {rateShare(mesh, nodeFast, fastCorners, true), rateShare(mesh, nodeFast, fastCorners, false)};
+}
+
+}  // namespace fracas::elasticity

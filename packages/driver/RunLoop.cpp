@@ -11,6 +11,7 @@
 #include "fracas/output/ResultsWriter.hpp"
 #include "fracas/output/RunDirectory.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -194,12 +195,16 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
     EnergyLedger energyBefore;  // the step before a row's time, when energyKept
     bool energyKept = false;
     const long checkpointEvery = stepsPer(settings.checkpoint.interval, dt, 0);
-    constexpr long finiteCheckEvery = 100, signalCheckEvery = 20;
+    // The checks count short steps (multi-rate stepping takes `substeps` per step), so that they come as soon
+    // after a blow-up as in a single-rate run.
+    const long substeps = integrator.substeps();
+    const long finiteCheckEvery = std::max(1L, 100 / substeps);
+    constexpr long signalCheckEvery = 20;
     // The balance is judged from this step on: a nucleation's sudden stress drop makes the first few steps'
     // relative error large (0.2 at step 3 of the quick planar scene, 0.015 at step 30) while energies are small.
-    constexpr long balanceWarmUpSteps = 50;
+    const long balanceWarmUpSteps = (50 + substeps - 1) / substeps;
     // Judged at least this often, whatever the energy rows' interval: a blow-up's peak may fall between rows.
-    constexpr long balanceCheckEvery = 100;
+    const long balanceCheckEvery = std::max(1L, 100 / substeps);
 
     if (options.restart) {
       // The kept state of a record time inside the next step was lost with the interruption: it is this one.
@@ -221,9 +226,8 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
       const RecordSchedule::Due snapshot = snapshots.due(s, integrator.time(), last);
       if ((s % finiteCheckEvery == 0 || snapshot.record) && !integrator.allFinite()) {
         std::ostringstream msg;
-        msg << "the solution became non-finite at step " << s << " (t = " << integrator.time()
-            << " s): the time step " << dt << " s is unstable (stable limit "
-            << scene.stableLimit().dt << " s) or the scene is ill-posed";
+        msg << "the solution became non-finite at step " << s << " (t = " << integrator.time() << " s): the "
+            << scene.describeTimeStep() << " is unstable or the scene is ill-posed";
         throw RunError(msg.str());
       }
       output.time([&] {
@@ -253,8 +257,8 @@ RunOutcome runScene(Scene& scene, const RunOptions& options) {
           msg << "the energy balance error (quadrature residuals included) reached " << error << " at step " << s
               << " (t = " << integrator.time()
               << " s), above 'Balance tolerance' = " << settings.run.balanceTolerance
-              << " in Scene->Run: the run is unstable (time step " << dt << " s, " << dt / scene.stableLimit().dt
-              << " of the stable limit " << scene.stableLimit().dt << " s) or the scene is ill-posed; max speed "
+              << " in Scene->Run: the run is unstable (" << scene.describeTimeStep()
+              << ") or the scene is ill-posed; max speed "
               << peaks.maxSpeed << " m/s";
           throw RunError(msg.str());
         }

@@ -109,8 +109,12 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
     throw InputError(msg.str());
   }
   const auto& time = settings_.time;
-  stableWithoutSprings_ = integrator_->stableTimeStepWithoutSprings();
-  const TimeStepChoice choice = chooseTimeStep(time, stable_, stableWithoutSprings_);
+  if (time.substeps != 1) {
+    integrator_->splitRates();
+    stableSlow_ = integrator_->slowStableTimeStep();
+    fastNodes_ = integrator_->fastNodeCount();
+  }
+  const TimeStepChoice choice = chooseTimeStep(time, stable_, stableSlow_, shortestRecordInterval());
   const double dt = choice.dt;
   const double steps = std::ceil(time.endTime / dt - 1e-9);
   if (!(steps <= maxSteps)) {
@@ -133,6 +137,33 @@ Scene::Scene(const std::string& path, const ModuleRegistry& modules, Teuchos::RC
                        available);
     }
   }
+}
+
+double Scene::shortestRecordInterval() const {
+  const auto& output = settings_.output;
+  double shortest = 0.0;
+  const auto consider = [&](double interval) {
+    if (interval > 0.0 && (shortest == 0.0 || interval < shortest)) shortest = interval;
+  };
+  consider(output.interval);
+  consider(output.energyInterval);
+  for (const auto& m : integrator_->modules()) consider(m->recordInterval());
+  return shortest;
+}
+
+std::string Scene::describeTimeStep() const {
+  const double dt = integrator_->timeStep();
+  std::ostringstream out;
+  out << "time step " << dt << " s, ";
+  if (integrator_->multiRate()) {
+    const int m = integrator_->substeps();
+    out << dt / stableSlow_.dt << " of the slow nodes' limit " << stableSlow_.dt << " s, in "
+        << m << " substeps of " << dt / m << " s, " << dt / m / stable_.dt << " of the stable limit " << stable_.dt
+        << " s";
+  } else {
+    out << dt / stable_.dt << " of the stable limit " << stable_.dt << " s";
+  }
+  return out.str();
 }
 
 void Scene::printMemory(std::ostream& out) const {
@@ -171,9 +202,9 @@ void Scene::printDerived(std::ostream& out) const {
   if (integrator_->multiRate()) {
     const int m = integrator_->substeps();
     out << "multi-rate       " << m << " substeps of " << dt / m << " s (" << dt / m / stable_.dt
-        << " of stable) for the springs and their elements; the step is " << dt / stableWithoutSprings_.dt
-        << " of the limit without springs, " << stableWithoutSprings_.dt << " s (" << stableWithoutSprings_.reason
-        << ")\n";
+        << " of stable) for the " << fastNodes_ << " nodes of the elements at the springs; the step is "
+        << dt / stableSlow_.dt
+        << " of the other nodes' limit, " << stableSlow_.dt << " s (" << stableSlow_.reason << ")\n";
   }
   out << "end time         " << settings_.time.endTime << " s\n"
       << "steps            " << numSteps_ << "\n"

@@ -36,12 +36,19 @@ class Scene {
   // Wall seconds of the set-up's phases on this rank (mesh, mesh preparation, partition, modules, stable step).
   const std::vector<std::pair<std::string, double>>& setupSeconds() const { return setupSeconds_; }
 
+  // "time step 0.0009 s, 1.95 of the stable limit 0.00046 s", with the substeps and both limits in multi-rate
+  // stepping: for the messages of a run that went wrong.
+  std::string describeTimeStep() const;
+
   // The derived quantities printed by --check (rank 0 prints).
   void printDerived(std::ostream& out) const;
   // The memory line of --check: this rank's arrays, per node, element and interface.
   void printMemory(std::ostream& out) const;
 
  private:
+  // The shortest interval between the run's records (0: none), which bounds multi-rate stepping's long step.
+  double shortestRecordInterval() const;
+
   SceneSettings settings_;
   Material material_;
   InitialStress initialStress_;
@@ -49,7 +56,8 @@ class Scene {
   StateRegistry registry_;
   std::unique_ptr<Discretization> mesh_;
   std::unique_ptr<ExplicitIntegrator> integrator_;
-  TimeStepLimit stable_, stableWithoutSprings_;
+  long long fastNodes_ = 0;  // multi-rate stepping
+  TimeStepLimit stable_, stableSlow_;  // the whole system's limit; multi-rate stepping's slow nodes'
   long numSteps_ = 0;
   std::vector<std::string> moduleNames_;
   std::vector<std::string> record_;

@@ -23,24 +23,32 @@ void refuseAbove(double dt, const TimeStepLimit& limit, const std::string& what,
 
 }  // namespace
 
-TimeStepChoice chooseTimeStep(const TimeSettings& time, const TimeStepLimit& withSprings,
-                              const TimeStepLimit& withoutSprings) {
+TimeStepChoice chooseTimeStep(const TimeSettings& time, const TimeStepLimit& whole, const TimeStepLimit& slow,
+                              double records) {
   TimeStepChoice choice;
   // Only a step the user chose is checked: the automatic ones are fractions of their limits.
   const bool userStep = time.timeStep != 0.0;
   if (time.substeps == 1) {
-    choice.dt = userStep ? time.timeStep : landing(time.endTime, time.safetyFactor * withSprings.dt);
-    if (userStep) refuseAbove(choice.dt, withSprings, "'Time step' in Scene->Time", time);
+    choice.dt = userStep ? time.timeStep : landing(time.endTime, time.safetyFactor * whole.dt);
+    if (userStep) refuseAbove(choice.dt, whole, "'Time step' in Scene->Time", time);
     return choice;
   }
-  // Multi-rate: the long step follows the elements' limit, the short one the springs'.
-  const double shortTarget = time.safetyFactor * withSprings.dt;
+  // Multi-rate: the long step follows the slow nodes' limit, the short one the whole system's.
+  const double shortTarget = time.safetyFactor * whole.dt;
   if (userStep) {
     choice.dt = time.timeStep;
-    refuseAbove(choice.dt, withoutSprings, "'Time step' in Scene->Time (the long step of multi-rate stepping)", time);
+    refuseAbove(choice.dt, slow, "'Time step' in Scene->Time (the long step of multi-rate stepping)", time);
+    if (records > 0.0 && choice.dt > records) {
+      std::ostringstream msg;
+      msg << "'Time step' in Scene->Time = " << choice.dt << " s, the long step of multi-rate stepping, exceeds the "
+          << "shortest record interval " << records << " s (snapshots, energy rows, fault series, stations, traces): "
+          << "some records would fall between no two steps; shorten the step or lengthen the interval";
+      throw InputError(msg.str());
+    }
   } else {
-    double target = time.safetyFactor * withoutSprings.dt;
+    double target = time.safetyFactor * slow.dt;
     if (time.substeps > 1 && time.substeps * shortTarget < target) target = time.substeps * shortTarget;
+    if (records > 0.0 && records < target) target = records;
     choice.dt = landing(time.endTime, target);
   }
   choice.substeps = time.substeps > 1 ? time.substeps
@@ -49,7 +57,7 @@ TimeStepChoice chooseTimeStep(const TimeSettings& time, const TimeStepLimit& wit
     std::ostringstream what;
     what << "the short step of multi-rate stepping (the step " << choice.dt << " s / Substeps " << choice.substeps
          << ")";
-    refuseAbove(choice.dt / choice.substeps, withSprings, what.str(), time);
+    refuseAbove(choice.dt / choice.substeps, whole, what.str(), time);
   }
   return choice;
 }

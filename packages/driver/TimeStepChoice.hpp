@@ -1,6 +1,6 @@
 #pragma once
 // The run's time step from Scene->Time and the stable limits: one step for all, or (multi-rate stepping,
-// Substeps != 1) a long step limited by the elements alone and short steps limited by the springs.
+// Substeps != 1) a long step limited by the slow nodes' elements and short steps limited by the whole system.
 #include "fracas/driver/SceneSettings.hpp"
 #include "fracas/Module.hpp"
 
@@ -11,9 +11,11 @@ struct TimeStepChoice {
   int substeps = 1;  // short steps per step
 };
 
-// withSprings: the stable limit of the whole system; withoutSprings: the elements' and other modules' alone.
-// Throws InputError for a step above its limit (unless Force time step) and for an unreachable substep count.
-TimeStepChoice chooseTimeStep(const TimeSettings& time, const TimeStepLimit& withSprings,
-                              const TimeStepLimit& withoutSprings);
+// whole: the stable limit of the whole system (springs included); slow: that of the slow nodes (multi-rate only);
+// records: the shortest interval between the run's records (snapshots, energy rows, series), which the long step
+// of multi-rate stepping must not exceed, or no record would fall between some two steps (0: none).
+// Throws InputError for a step above its limit (unless Force time step) or above the records' interval.
+TimeStepChoice chooseTimeStep(const TimeSettings& time, const TimeStepLimit& whole, const TimeStepLimit& slow,
+                              double records);
 
 }  // namespace fracas::driver

@@ -46,8 +46,8 @@ void ElasticityModule::setup(const SetupContext& context) {
   const bool layer = !damping_.stiffnessDampedElements.empty();
   elementDamping_ = Kokkos::View<double*, MemSpace>("element stiffness damping", layer ? ne : 0);
   auto beta = Kokkos::create_mirror_view(elementDamping_);
-  double omega2Max = 0.0, omega2MaxDamped = 0.0;  // over all elements, over the damped ones
-  long long dampedCount = 0;
+  elementOmega2_.assign(ne, 0.0);
+  elementDamped_.assign(ne, 0);
   for (LO e = 0; e < ne; ++e) {
     const double x[3] = {X(nodes(e, 0), 0), X(nodes(e, 1), 0), X(nodes(e, 2), 0)};
     const double y[3] = {X(nodes(e, 0), 1), X(nodes(e, 1), 1), X(nodes(e, 2), 1)};
@@ -66,43 +66,16 @@ void ElasticityModule::setup(const SetupContext& context) {
       g(e, a, 1) = ge[a][1];
     }
     area(e) = 0.5 * twiceArea;
-    const double w2 = maxElementOmegaSquared(ge, area(e), constants_.lambda, constants_.mu, density_);
-    omega2Max = std::max(omega2Max, w2);
+    elementOmega2_[e] = maxElementOmegaSquared(ge, area(e), constants_.lambda, constants_.mu, density_);
     const bool damped = !layer || damping_.stiffnessDampedElements.at(gids(e));
-    if (damped) omega2MaxDamped = std::max(omega2MaxDamped, w2);
+    elementDamped_[e] = damped;
     if (layer) beta(e) = damped ? damping_.stiffnessProportional : 0.0;
   }
   Kokkos::deep_copy(elementDamping_, beta);
-  if (layer) {
-    const auto ownedHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->ownedElements());
-    for (size_t k = 0; k < ownedHost.extent(0); ++k) dampedCount += beta(ownedHost(k)) > 0.0;
-  }
   Kokkos::deep_copy(geometry_.gradN, g);
   Kokkos::deep_copy(geometry_.area, area);
   cornerForces_ = Kokkos::View<double* [2], MemSpace>("corner forces", 3 * ne);
-
-  // Every rank must agree on the step: take the global maximum frequencies. The step is the smaller of the
-  // undamped limit 2 / w over all elements and the damped one over the damped elements (the same element set
-  // without a layer); each is decreasing in w, so the highest frequency of each set bounds it.
-  const double omegaMax[2] = {std::sqrt(omega2Max), std::sqrt(omega2MaxDamped)};
-  double globalOmega[2] = {omegaMax[0], omegaMax[1]};
-  Teuchos::reduceAll(*mesh_->comm(), Teuchos::REDUCE_MAX, 2, omegaMax, globalOmega);
-  const double xi = 0.5 * damping_.stiffnessProportional * globalOmega[1];
-  const double dampedLimit = globalOmega[1] > 0.0 ? 2.0 / globalOmega[1] * (std::sqrt(1.0 + xi * xi) - xi)
-                                                  : std::numeric_limits<double>::infinity();
-  limit_.dt = std::min(2.0 / globalOmega[0], dampedLimit);
-  std::ostringstream why;
-  why << "elastic: highest element frequency " << globalOmega[0] << " rad/s";
-  if (xi > 0.0) {
-    why << ", stiffness damping ratio " << xi << " at " << (layer ? "the damping layer's highest, " : "it");
-    if (layer) why << globalOmega[1] << " rad/s";
-  }
-  if (layer) {
-    long long total = 0;
-    Teuchos::reduceAll(*mesh_->comm(), Teuchos::REDUCE_SUM, 1, &dampedCount, &total);
-    why << "; stiffness damping in " << total << " elements of the layer";
-  }
-  limit_.reason = why.str();
+  limit_ = elasticLimit(nullptr);
 
   const LO nOwned = mesh_->numOwnedNodes();
   mass_ = Kokkos::View<double*, MemSpace>("elastic nodal mass", nOwned);
@@ -133,6 +106,44 @@ void ElasticityModule::setup(const SetupContext& context) {
     massDampingDissipation_ = Kokkos::View<double*, MemSpace>("mass damping dissipation", nOwned);
     registry.add(checkpointedField("mass damping dissipation", Location::Node, "J/m", massDampingDissipation_));
   }
+}
+
+TimeStepLimit ElasticityModule::elasticLimit(const std::vector<char>* among) const {
+  const bool layer = !damping_.stiffnessDampedElements.empty();
+  double omega2Max = 0.0, omega2MaxDamped = 0.0;  // over the elements, over the damped ones
+  for (size_t e = 0; e < elementOmega2_.size(); ++e) {
+    if (among && !(*among)[e]) continue;
+    omega2Max = std::max(omega2Max, elementOmega2_[e]);
+    if (elementDamped_[e]) omega2MaxDamped = std::max(omega2MaxDamped, elementOmega2_[e]);
+  }
+  // Every rank must agree on the step: take the global maximum frequencies. The step is the smaller of the
+  // undamped limit 2 / w over all elements and the damped one over the damped elements (the same element set
+  // without a layer); each is decreasing in w, so the highest frequency of each set bounds it.
+  const double omegaMax[2] = {std::sqrt(omega2Max), std::sqrt(omega2MaxDamped)};
+  double globalOmega[2] = {omegaMax[0], omegaMax[1]};
+  Teuchos::reduceAll(*mesh_->comm(), Teuchos::REDUCE_MAX, 2, omegaMax, globalOmega);
+  const double xi = 0.5 * damping_.stiffnessProportional * globalOmega[1];
+  const double dampedLimit = globalOmega[1] > 0.0 ? 2.0 / globalOmega[1] * (std::sqrt(1.0 + xi * xi) - xi)
+                                                  : std::numeric_limits<double>::infinity();
+  TimeStepLimit limit;
+  limit.dt = std::min(globalOmega[0] > 0.0 ? 2.0 / globalOmega[0] : std::numeric_limits<double>::infinity(),
+                      dampedLimit);
+  std::ostringstream why;
+  why << (among ? "elastic, the elements of the slow nodes" : "elastic") << ": highest element frequency "
+      << globalOmega[0] << " rad/s";
+  if (xi > 0.0) {
+    why << ", stiffness damping ratio " << xi << " at " << (layer ? "the damping layer's highest, " : "it");
+    if (layer) why << globalOmega[1] << " rad/s";
+  }
+  if (layer) {
+    long long dampedCount = 0, total = 0;
+    const auto owned = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh_->ownedElements());
+    for (size_t k = 0; k < owned.extent(0); ++k) dampedCount += elementDamped_[owned(k)];
+    Teuchos::reduceAll(*mesh_->comm(), Teuchos::REDUCE_SUM, 1, &dampedCount, &total);
+    why << "; stiffness damping in " << total << " elements of the layer";
+  }
+  limit.reason = why.str();
+  return limit;
 }
 
 void ElasticityModule::addLumpedMass(Kokkos::View<double*, MemSpace> mass) const {
@@ -172,6 +183,7 @@ void ElasticityModule::accumulate(const StepState& state) {
 
 void ElasticityModule::splitRates(const Kokkos::View<const char*, MemSpace>& fastOverlapNodes) {
   rates_ = splitElementsByRate(*mesh_, fastOverlapNodes);
+  slowLimit_ = elasticLimit(&rates_.slowElements);
 }
 
 void ElasticityModule::addForcesAt(StepRate rate, const StepState& state, NodalView forceOwned) {

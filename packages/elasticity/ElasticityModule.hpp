@@ -48,6 +48,9 @@ class ElasticityModule : public Module {
   // Multi-rate stepping: each rate computes the elements that touch its nodes (ElementRates.hpp).
   StepRate stepRate() const override { return StepRate::Split; }
   void splitRates(const Kokkos::View<const char*, MemSpace>& fastOverlapNodes) override;
+  TimeStepLimit stableTimeStepAt(StepRate rate) const override {
+    return rate == StepRate::Slow ? slowLimit_ : limit_;
+  }
   void addForcesAt(StepRate rate, const StepState& state, NodalView forceOwned) override;
   void accumulateAt(StepRate rate, const StepState& state) override;
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
@@ -60,6 +63,8 @@ class ElasticityModule : public Module {
 
  private:
   HostCstKernel kernel(const StepState& state) const;
+  // The elastic stable step over the local elements flagged in `among`, or all of them. Collective.
+  TimeStepLimit elasticLimit(const std::vector<char>* among) const;
   // dissipation(k) += dt power(owned(k)) for the positions k listed, or for all of them.
   void accumulateViscous(double dt, const Kokkos::View<int*, MemSpace>* positions) const;
   // The same per node, for the owned nodes listed or all of them.
@@ -77,8 +82,11 @@ class ElasticityModule : public Module {
   Kokkos::View<double*, MemSpace> massDampingDissipation_;  // per owned node, accumulated
   Kokkos::View<double*, MemSpace> mass_;                // per owned node (for mass damping)
   ConstNodalView displacement_;                         // the integrator's overlap displacement
+  std::vector<double> elementOmega2_;  // per local element, its highest frequency squared
+  std::vector<char> elementDamped_;    // per local element, whether the stiffness damping acts there
   TimeStepLimit limit_;
-  ElementRates rates_;  // multi-rate stepping only
+  ElementRates rates_;       // multi-rate stepping only
+  TimeStepLimit slowLimit_;  // multi-rate stepping: over the elements of the slow nodes
 };
 
 }  // namespace fracas::elasticity

@@ -3,6 +3,7 @@
 #include "fracas/elasticity/CstBlockKernel.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fracas::elasticity {
@@ -61,7 +62,10 @@ ElementRates splitElementsByRate(const Discretization& mesh, const Kokkos::View<
   std::vector<int> fastCorners(mesh.numLocalElements());
   for (size_t e = 0; e < fastCorners.size(); ++e)
     for (int a = 0; a < 3; ++a) fastCorners[e] += nodeFast[elementNodes(e, a)] != 0;
-  return {rateShare(mesh, nodeFast, fastCorners, true), rateShare(mesh, nodeFast, fastCorners, false)};
+  std::vector<char> slowElements(fastCorners.size());
+  for (size_t e = 0; e < fastCorners.size(); ++e) slowElements[e] = fastCorners[e] < 3;
+  return {rateShare(mesh, nodeFast, fastCorners, true), rateShare(mesh, nodeFast, fastCorners, false),
+          std::move(slowElements)};
 }
 
 }  // namespace fracas::elasticity

@@ -6,6 +6,8 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <vector>
+
 namespace fracas::elasticity {
 
 struct RateElements {
@@ -18,6 +20,7 @@ struct RateElements {
 
 struct ElementRates {
   RateElements fast, slow;
+  std::vector<char> slowElements;  // per local element, whether it has a slow node (the slow rate computes it)
 };
 
 // fastNodes: per overlap node, whether it moves at the fast rate (the same on every rank for a node).

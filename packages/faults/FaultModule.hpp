@@ -23,6 +23,7 @@ class FaultModule : public Module {
   void writeOutput(const StepState& state, long step, bool last) override;
   void resumeOutput(const StepState& state, long step) override;
   void flushOutput() override;
+  double recordInterval() const override { return spec_.outputInterval; }
   std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
   SummaryNumbers summaryNumbers() const override { return {"faults", spec_.name, spec_.scales}; }
 

@@ -30,6 +30,7 @@ class DamageZoneModule : public Module {
   void openOutput(const std::string& directory, long resumeAfterStep) override;
   void resumeOutput(const StepState& state, long step) override;
   void writeOutput(const StepState& state, long step, bool last) override;
+  double recordInterval() const override { return traceInterval_; }
   std::vector<std::pair<std::string, std::string>> derivedQuantities() const override { return derived_; }
   const InterfaceSet& interfaces() const { return interfaces_; }
   const DamageParameters& parameters() const { return parameters_; }

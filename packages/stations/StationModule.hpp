@@ -37,6 +37,7 @@ class StationModule : public Module {
   void writeOutput(const StepState& state, long step, bool last) override;
   void resumeOutput(const StepState& state, long step) override;
   void flushOutput() override;
+  double recordInterval() const override { return records_.interval(); }
   std::vector<std::pair<std::string, std::string>> derivedQuantities() const override;
 
   // Collective. On rank 0 the current values of every station (StationRecorder::append's layout); empty elsewhere.

@@ -83,17 +83,12 @@ ExplicitIntegrator::ExplicitIntegrator(const Discretization& mesh, std::vector<s
   if (n > 0 && !(minMass > 0.0)) throw InputError("a mesh node carries no mass (is it used by no element?)");
 }
 
-TimeStepLimit ExplicitIntegrator::stableTimeStepWithoutSprings() const {
+TimeStepLimit ExplicitIntegrator::stableTimeStep() const {
   TimeStepLimit smallest;
   for (const auto& m : modules_) {
     const TimeStepLimit limit = m->stableTimeStep();
     if (limit.dt < smallest.dt) smallest = limit;
   }
-  return smallest;
-}
-
-TimeStepLimit ExplicitIntegrator::stableTimeStep() const {
-  const TimeStepLimit smallest = stableTimeStepWithoutSprings();
   // Springs: omega^2 <= omega_others^2 + max_i(row_i / m_i), with omega_others = 2 / dt (conservative where the
   // other bound already includes damping).
   const LO n = mesh_.numOwnedNodes();

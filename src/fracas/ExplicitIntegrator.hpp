@@ -33,11 +33,15 @@ class ExplicitIntegrator {
   // The smallest of the modules' limits, tightened by the modules' penalty springs (Module::addSpringStiffness).
   // Collective: the spring bound reduces over ranks.
   TimeStepLimit stableTimeStep() const;
-  // The limit without the springs: the long step's, in multi-rate stepping. Not collective.
-  TimeStepLimit stableTimeStepWithoutSprings() const;
   void setTimeStep(double dt) { dt_ = dt; }
   double timeStep() const { return dt_; }
-  // Multi-rate stepping with m >= 1 short steps per step (above); before initialize(). Collective.
+
+  // Multi-rate stepping (above), set up before initialize(): splitRates sorts the nodes and elements into the two
+  // rates (collective); slowStableTimeStep is then the long step's limit, that of the modules' items at the slow
+  // rate (the elements of the slow nodes, the loads), and setSubsteps sets m >= 1.
+  void splitRates();
+  TimeStepLimit slowStableTimeStep() const;
+  long long fastNodeCount() const;  // collective: the fast nodes of all ranks
   void setSubsteps(int m);
   int substeps() const { return substeps_; }
   bool multiRate() const { return multiRate_; }

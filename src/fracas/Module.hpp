@@ -98,6 +98,8 @@ class Module {
   // of addForces and accumulate.
   virtual StepRate stepRate() const { return springBoundReason().empty() ? StepRate::Slow : StepRate::Fast; }
   virtual void splitRates(const Kokkos::View<const char*, MemSpace>& fastOverlapNodes) {}
+  // A Split module's stable step for the items of one rate (after splitRates).
+  virtual TimeStepLimit stableTimeStepAt(StepRate rate) const { return stableTimeStep(); }
   virtual void addForcesAt(StepRate rate, const StepState& state, NodalView forceOwned) {}
   virtual void accumulateAt(StepRate rate, const StepState& state) {}
 
@@ -120,6 +122,9 @@ class Module {
   // Writes what the module keeps in memory of its output, before a checkpoint (so that the files hold every
   // record up to its step) and when a run fails. Not collective.
   virtual void flushOutput() {}
+  // The simulated time between the module's records [s]; 0: none of its own (multi-rate stepping keeps its long
+  // step within the shortest record interval, so that no record is lost).
+  virtual double recordInterval() const { return 0.0; }
 
   // What the module's arrays take on this rank, for --check.
   virtual MemoryUse memoryUse() const { return {}; }

@@ -3,6 +3,8 @@
 #include "fracas/ExplicitIntegrator.hpp"
 #include "fracas/VerletUpdates.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
+
 namespace fracas {
 
 namespace {
@@ -23,15 +25,13 @@ Kokkos::View<char*, MemSpace> overlapFlags(const Discretization& mesh, MultiVect
 
 }  // namespace
 
-void ExplicitIntegrator::setSubsteps(int m) {
-  if (m < 1) throw std::logic_error("setSubsteps needs at least one substep");
+void ExplicitIntegrator::splitRates() {
   for (const auto& module : modules_)
     if (module->hasCouplingForces())
       throw InputError("multi-rate stepping (Scene->Time->Substeps) cannot take " + module->name() +
                        ": its forces answer the sum of all the others at one time step; use the fault's 'interface' "
                        "or 'penalty' method, or Substeps = 1");
   multiRate_ = true;
-  substeps_ = m;
 
   // Spring nodes: a non-zero row of the spring stiffness. Fast elements: those with a spring node. Fast nodes:
   // those of a fast element. Each flag is the owner's, ghosts included, so every rank sorts alike.
@@ -62,6 +62,33 @@ void ExplicitIntegrator::setSubsteps(int m) {
   const auto fastOverlap = overlapFlags(mesh_, owned);
   for (const auto& module : modules_)
     if (module->stepRate() == StepRate::Split) module->splitRates(fastOverlap);
+}
+
+TimeStepLimit ExplicitIntegrator::slowStableTimeStep() const {
+  TimeStepLimit smallest;
+  for (const auto& m : modules_) {
+    const StepRate rate = m->stepRate();
+    if (rate == StepRate::Fast) continue;
+    const TimeStepLimit limit = rate == StepRate::Split ? m->stableTimeStepAt(StepRate::Slow) : m->stableTimeStep();
+    if (limit.dt < smallest.dt) smallest = limit;
+  }
+  return smallest;
+}
+
+long long ExplicitIntegrator::fastNodeCount() const {
+  long long local = 0, global = 0;
+  const auto fast = fastNodes_;
+  Kokkos::parallel_reduce(
+      "fracas::count_fast_nodes", Kokkos::RangePolicy<ExecSpace>(0, fast.extent(0)),
+      KOKKOS_LAMBDA(const int i, long long& n) { n += fast(i) == kFast; }, local);
+  Teuchos::reduceAll(*mesh_.comm(), Teuchos::REDUCE_SUM, 1, &local, &global);
+  return global;
+}
+
+void ExplicitIntegrator::setSubsteps(int m) {
+  if (!multiRate_) throw std::logic_error("setSubsteps needs splitRates first");
+  if (m < 1) throw std::logic_error("setSubsteps needs at least one substep");
+  substeps_ = m;
 }
 
 void ExplicitIntegrator::addRateForces(StepRate rate, const StepState& state) {

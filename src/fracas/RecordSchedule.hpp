@@ -52,6 +52,7 @@ class SeriesBlend {
 class TimedRecords {
  public:
   TimedRecords(double interval, long fallbackSteps) : interval_(interval), fallbackSteps_(fallbackSteps) {}
+  double interval() const { return interval_; }
 
   template <class Read, class Write>
   void offer(long step, double time, double dt, bool last, Read&& read, Write&& write) {

@@ -1,6 +1,6 @@
 # Tests of the fracas executable: input errors, rank-count independence, checkpoint/restart.
 set(python /usr/bin/python3)
-foreach(name input_errors output_times output_fields stations hostile_scenes stability nucleation_patch ranks restart planar_ruptures damage_ruptures depth_series complex_faults study open_question_studies traces)
+foreach(name input_errors output_times output_fields stations hostile_scenes stability nucleation_patch ranks restart planar_ruptures damage_ruptures depth_series complex_faults study open_question_studies traces multirate)
   add_test(NAME app_${name}
            COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py --fracas $<TARGET_FILE:fracas_app>
                    --mpirun ${FRACAS_MPIEXEC})
@@ -14,6 +14,8 @@ set_tests_properties(app_hostile_scenes PROPERTIES LABELS "app;input;restart;rel
 set_tests_properties(app_stability PROPERTIES LABELS "app;physics;stability" TIMEOUT 900)
 set_tests_properties(app_ranks PROPERTIES LABELS "app;mpi" PROCESSORS 2)
 set_tests_properties(app_restart PROPERTIES LABELS "app;restart;mpi" PROCESSORS 2)
+# Multi-rate stepping against the single-rate step (docs/multirate.md).
+set_tests_properties(app_multirate PROPERTIES LABELS "app;physics;interfaces;mpi;restart" PROCESSORS 2)
 
 # docs/input.md is generated from the parameter declarations: it must be current.
 add_test(NAME docs_input_current

@@ -113,6 +113,7 @@ def cases():
             param("y min", -500) + param("y max", 500) + param("Element size", 62.5))
     grid_dt = 0.7 * 0.00703770  # 0.7 x the stable step of that grid
     law = "Interface Law"
+    multirate = param("Substeps", 0, "int")
     return [
         Case("sliver", "elastic pulse on a mesh with a column of slivers (quality 0.035)",
              pulse_scene("sliver", sliver_mesh_xml, param("End time", 0.4)), files=["sliver.msh"]),
@@ -145,6 +146,22 @@ def cases():
              pulse_scene("million_steps", grid, param("End time", 1e6 * grid_dt) + param("Time step", grid_dt),
                          width=300.0, run=param("Balance tolerance", 1.0)),
              drift=1e-3),
+        Case("multirate_penalty_1e4E", "penalty_1e4E with multi-rate stepping (Substeps 0: the long step is the "
+             "energy rows' 0.015 s, in 148 short steps)",
+             add(add(damage3, law, param("Penalty factor", 1e4)), "Time", multirate), fronts=True),
+        Case("multirate_safety_1.0", "quick S = 1.0 damage scene with multi-rate stepping, both steps at their "
+             "stable limits (Safety factor 1.0; the long step that of the slow nodes, 0.045 s), 3 s",
+             add(add(damage3, "Time", param("Safety factor", 1.0) + multirate), "Output",
+                 param("Energy interval", 0.05)).replace(param("Output interval", 0.02), param("Output interval", 0.05)),
+             fronts=True),
+        Case("multirate_7s", "quick S = 1.0 damage scene with multi-rate stepping, its whole 7 s (energy drift)",
+             add(damage, "Time", multirate), fronts=True, drift=1e-3),
+        Case("multirate_forced_step", "multi-rate quick damage scene with its long step forced to 2 x the slow "
+             "nodes' stable limit (0.09 s)",
+             add(add(end_time(damage, 2.7), "Time", param("Time step", 0.09) + param("Force time step", "true", "bool") +
+                     multirate), "Output", param("Energy interval", 0.09)).replace(
+                 param("Output interval", 0.02), param("Output interval", 0.09)),
+             exit_code=3, refusal="energy balance error|non-finite|before the P wave"),
         Case("forced_step", "quick S = 1.0 damage scene forced to 1.95 x the stable step",
              add(end_time(damage, 0.3), "Time", param("Time step", 0.0009) + param("Force time step", "true", "bool")),
              exit_code=3, refusal="energy balance error|before the P wave"),

@@ -26,7 +26,7 @@ RateElements rateShare(const Discretization& mesh, const std::vector<char>& node
   const auto slots = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.elementCornerGather().slots);
   const auto owned = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.ownedElements());
   const auto computes = [&](size_t e) { return fast ? fastCorners[e] > 0 : fastCorners[e] < 3; };
-  const auto dissipates = [&](size_t e) { return fast ? fastCorners[e] == 3 : fastCorners[e] < 3; };
+  const auto dissipates = [&](size_t e) { return fast ? fastCorners[e] > 0 : fastCorners[e] == 0; };
 
   RateElements share;
   std::vector<int> blocks, gatherOffsets{0}, gatherSlots, dissipating, nodes;

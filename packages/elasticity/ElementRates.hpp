@@ -1,7 +1,8 @@
 #pragma once
 // Multi-rate stepping's split of the elements (ExplicitIntegrator.hpp): each rate computes the elements that
 // touch one of its nodes and gathers them onto its nodes only. An element with nodes of both rates is computed at
-// both; its dissipation is counted at the slow rate, and that of an element with fast nodes only at the fast one.
+// both; its dissipation is counted at the fast rate (the power sampled at every short step), that of an element
+// with slow nodes only at the slow one.
 #include "fracas/Discretization.hpp"
 
 #include <Kokkos_Core.hpp>

@@ -147,7 +147,7 @@ def cases():
                          width=300.0, run=param("Balance tolerance", 1.0)),
              drift=1e-3),
         Case("multirate_penalty_1e4E", "penalty_1e4E with multi-rate stepping (Substeps 0: the long step is the "
-             "energy rows' 0.015 s, in 148 short steps)",
+             "energy rows' 0.015 s, in 147 short steps)",
              add(add(damage3, law, param("Penalty factor", 1e4)), "Time", multirate), fronts=True),
         Case("multirate_safety_1.0", "quick S = 1.0 damage scene with multi-rate stepping, both steps at their "
              "stable limits (Safety factor 1.0; the long step that of the slow nodes, 0.045 s), 3 s",

@@ -1,5 +1,7 @@
 #include "fracas/driver/SceneSettings.hpp"
 
+#include "fracas/driver/TimeStepChoice.hpp"
+
 #include "fracas/Errors.hpp"
 #include "fracas/Parameters.hpp"
 
@@ -35,11 +37,11 @@ Teuchos::ParameterList timeValidParameters() {
                     1e-6, 1.0);
   params::addBool(valid, "Force time step", false, "Run with Time step even if it exceeds the stable limit.");
   params::addInt(valid, "Substeps", 1,
-                 "Multi-rate stepping: the penalty springs (damage zone, interface and penalty faults, contact) and "
-                 "the elements that touch them take this many short steps within each step of the rest of the mesh, "
-                 "whose step (Time step, Safety factor) is then limited by the elements alone. 1: one step for all; "
-                 "0: as many as the springs need.",
-                 0, 100000);
+                 "Multi-rate stepping (docs/multirate.md): the nodes of the elements that touch a penalty spring "
+                 "(damage zone, interface and penalty faults, contact) take this many short steps within each step "
+                 "of the other nodes, whose step (Time step, Safety factor) is then limited by their own elements and "
+                 "by the shortest record interval. 1: one step for all; 0: as many as the springs need.",
+                 0, kMaxSubsteps);
   return valid;
 }
 

@@ -46,13 +46,20 @@ TimeStepChoice chooseTimeStep(const TimeSettings& time, const TimeStepLimit& who
       throw InputError(msg.str());
     }
   } else {
-    double target = time.safetyFactor * slow.dt;
+    // Nothing at the slow rate (every element touches a spring): one short step per step.
+    double target = std::isfinite(slow.dt) ? time.safetyFactor * slow.dt : shortTarget;
     if (time.substeps > 1 && time.substeps * shortTarget < target) target = time.substeps * shortTarget;
     if (records > 0.0 && records < target) target = records;
     choice.dt = landing(time.endTime, target);
   }
-  choice.substeps = time.substeps > 1 ? time.substeps
-                                      : std::max(1, static_cast<int>(std::ceil(choice.dt / shortTarget - 1e-9)));
+  const double needed = std::ceil(choice.dt / shortTarget - 1e-9);
+  if (time.substeps == 0 && !(needed <= kMaxSubsteps)) {
+    std::ostringstream msg;
+    msg << "multi-rate stepping would take " << needed << " substeps per step of " << choice.dt << " s, more than "
+        << kMaxSubsteps << ": shorten 'Time step' in Scene->Time";
+    throw InputError(msg.str());
+  }
+  choice.substeps = time.substeps > 1 ? time.substeps : std::max(1, static_cast<int>(needed));
   if (userStep) {
     std::ostringstream what;
     what << "the short step of multi-rate stepping (the step " << choice.dt << " s / Substeps " << choice.substeps

@@ -6,6 +6,8 @@
 
 namespace fracas::driver {
 
+constexpr int kMaxSubsteps = 100000;  // Scene->Time->Substeps' range too
+
 struct TimeStepChoice {
   double dt = 0.0;   // [s], the (long) step
   int substeps = 1;  // short steps per step

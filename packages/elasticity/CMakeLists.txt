@@ -1,1 +1,2 @@
-target_sources(fracas PRIVATE ElementFrequency.cpp ElasticityModule.cpp CstForces.cpp ElementRates.cpp GaussianPulse.cpp ElasticityFactory.cpp)
+target_sources(fracas PRIVATE ElementFrequency.cpp ElasticityModule.cpp CstForces.cpp ElementRates.cpp GaussianPulse.cpp
+                              ElasticityFactory.cpp)

@@ -10,6 +10,7 @@ using HostCstKernel = CstForceKernel<ExecSpace, MemSpace, ConstNodalView>;
 
 void computeElementForces(const HostCstKernel& kernel, int numElements);
 // The same over the listed blocks of kBlockElements elements only.
-void computeElementForces(const HostCstKernel& kernel, int numElements, const Kokkos::View<const int*, MemSpace>& blocks);
+void computeElementForces(const HostCstKernel& kernel, int numElements,
+                          const Kokkos::View<const int*, MemSpace>& blocks);
 
 }  // namespace fracas::elasticity

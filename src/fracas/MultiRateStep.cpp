@@ -108,7 +108,8 @@ void ExplicitIntegrator::addRateForces(StepRate rate, const StepState& state) {
 void ExplicitIntegrator::updateRateVelocity(StepRate rate, double halfStep) {
   const NodalView v = nodal(*v_), a = nodal(*a_);
   const unsigned char which = rate == StepRate::Fast ? kFast : kSlow;
-  forEachNodeChunk(VelocityUpdate(v, a, nodal(*f_), mass_, dashpots_, hasDashpots_, halfStep, fastNodes_.data(), which));
+  forEachNodeChunk(
+      VelocityUpdate(v, a, nodal(*f_), mass_, dashpots_, hasDashpots_, halfStep, fastNodes_.data(), which));
   for (const auto& m : modules_) m->constrain(v, a);
 }
 

@@ -4,3 +4,5 @@ fracas_add_test(NAME test_nucleation_weights SOURCES test_nucleation_weights.cpp
                 LABELS unit faults)
 fracas_add_test(NAME test_record_schedule SOURCES test_record_schedule.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
                 LABELS unit output)
+fracas_add_test(NAME test_time_step_choice SOURCES test_time_step_choice.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+                LABELS unit)

@@ -2,8 +2,9 @@
 build's fracas on OpenMP with 1 and with 2 threads and by a Serial build's fracas (FRACAS_SERIAL_BINARY, set by
 CMake when such a build exists): the fracture traces, the fault time series and the snapshots must be bitwise the
 same, since every kernel gathers per-item results in a fixed order. The energy budget sums over items with
-parallel reductions, whose order depends on the thread count: it must agree to 1e-13 of each entry's scale. The
-same holds with multi-rate stepping (Substeps 0)."""
+parallel reductions, whose order depends on the thread count: it must agree to 1e-13 of each entry's scale (of
+the largest entry for the quadrature residuals, differences of large sums). The same holds with multi-rate
+stepping (Substeps 0)."""
 import csv
 import json
 import os
@@ -50,12 +51,15 @@ class Backends(harness.WorkDirTest):
         with open(os.path.join(a, "energy.csv")) as fa, open(os.path.join(b, "energy.csv")) as fb:
             ra, rb = list(csv.DictReader(fa)), list(csv.DictReader(fb))
         self.assertEqual(len(ra), len(rb))
-        for column in ra[0]:
-            if column in ("time", "step", "balance", "relative balance error"):
-                continue
+        columns = [c for c in ra[0] if c not in ("time", "step", "balance", "relative balance error")]
+        for column in columns:
             x = np.array([float(r[column]) for r in ra])
             y = np.array([float(r[column]) for r in rb])
+            # A quadrature residual is a small difference of large sums: its round-off is theirs, so it is
+            # judged against the ledger's largest entry; every other entry against its own.
             scale = max(np.abs(x).max(), 1e-300)
+            if "residual" in column:
+                scale = max(abs(float(r[c])) for r in ra for c in columns)
             self.assertLessEqual(np.abs(x - y).max() / scale, 1e-13, f"{what}: energy '{column}'")
 
     def compare_backends(self, substeps=None):

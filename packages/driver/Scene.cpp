@@ -157,9 +157,8 @@ std::string Scene::describeTimeStep() const {
   out << "time step " << dt << " s, ";
   if (integrator_->multiRate()) {
     const int m = integrator_->substeps();
-    out << dt / stableSlow_.dt << " of the slow nodes' limit " << stableSlow_.dt << " s, in "
-        << m << " substeps of " << dt / m << " s, " << dt / m / stable_.dt << " of the stable limit " << stable_.dt
-        << " s";
+    out << dt / stableSlow_.dt << " of the slow nodes' limit " << stableSlow_.dt << " s, in " << m << " substeps of "
+        << dt / m << " s, " << dt / m / stable_.dt << " of the stable limit " << stable_.dt << " s";
   } else {
     out << dt / stable_.dt << " of the stable limit " << stable_.dt << " s";
   }
@@ -203,8 +202,8 @@ void Scene::printDerived(std::ostream& out) const {
     const int m = integrator_->substeps();
     out << "multi-rate       " << m << " substeps of " << dt / m << " s (" << dt / m / stable_.dt
         << " of stable) for the " << fastNodes_ << " nodes of the elements at the springs; the step is "
-        << dt / stableSlow_.dt
-        << " of the other nodes' limit, " << stableSlow_.dt << " s (" << stableSlow_.reason << ")\n";
+        << dt / stableSlow_.dt << " of the other nodes' limit, " << stableSlow_.dt << " s (" << stableSlow_.reason
+        << ")\n";
   }
   out << "end time         " << settings_.time.endTime << " s\n"
       << "steps            " << numSteps_ << "\n"

@@ -32,7 +32,6 @@ RateElements rateShare(const Discretization& mesh, const std::vector<char>& node
   std::vector<int> blocks, gatherOffsets{0}, gatherSlots, dissipating, nodes;
   for (size_t e = 0; e < fastCorners.size(); ++e) {
     if (!computes(e)) continue;
-    ++share.computed;
     const int block = static_cast<int>(e) / kBlockElements;
     if (blocks.empty() || blocks.back() != block) blocks.push_back(block);
   }

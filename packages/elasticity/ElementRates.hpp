@@ -16,7 +16,6 @@ struct RateElements {
   GatherLists gather;                        // the corner gather of this rate's owned nodes (other rows empty)
   Kokkos::View<int*, MemSpace> dissipating;  // the positions k in ownedElements() whose dissipation it counts
   Kokkos::View<int*, MemSpace> nodes;        // its owned nodes
-  long long computed = 0;                    // local elements it computes
 };
 
 struct ElementRates {

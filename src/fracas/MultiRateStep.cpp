@@ -29,8 +29,8 @@ void ExplicitIntegrator::splitRates() {
   for (const auto& module : modules_)
     if (module->hasCouplingForces())
       throw InputError("multi-rate stepping (Scene->Time->Substeps) cannot take " + module->name() +
-                       ": its forces answer the sum of all the others at one time step; use the fault's 'interface' "
-                       "or 'penalty' method, or Substeps = 1");
+                       ": its forces answer the sum of all the others at one time step; use the fault's Method "
+                       "penalty, or put it inside a Scene->Damage Zone (whose interfaces it then is), or Substeps = 1");
   multiRate_ = true;
 
   // Spring nodes: a non-zero row of the spring stiffness. Fast elements: those with a spring node. Fast nodes:

@@ -7,7 +7,8 @@
   1e-3 of its peak, the friction dissipated within 1e-3, and the energy balance closes as tightly.
 - Two ranks give the same bits as one (the energy sums to 1e-12), and a stopped run restarted gives the same bits
   as one that ran through.
-- What multi-rate stepping cannot take is refused: a split-node fault, a long step above the elements' limit.
+- What multi-rate stepping cannot take is refused: a split-node fault, a long step above the slow nodes' limit
+  or the records' interval, a short step above the springs' limit.
 """
 import csv
 import json

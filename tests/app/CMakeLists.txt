@@ -10,7 +10,7 @@ set_tests_properties(app_output_times PROPERTIES LABELS "app;output;restart")
 set_tests_properties(app_stations PROPERTIES LABELS "app;output;physics;mpi;restart" PROCESSORS 2)
 set_tests_properties(app_output_fields PROPERTIES LABELS "app;output;interfaces;mpi" PROCESSORS 2)
 set_tests_properties(app_hostile_scenes PROPERTIES LABELS "app;input;restart;reliability")
-# Hard cases stay numerically stable (docs/stability.md): about 90 s on one core.
+# Hard cases stay numerically stable (docs/stability.md): about 100 s on one core.
 set_tests_properties(app_stability PROPERTIES LABELS "app;physics;stability" TIMEOUT 900)
 set_tests_properties(app_ranks PROPERTIES LABELS "app;mpi" PROCESSORS 2)
 set_tests_properties(app_restart PROPERTIES LABELS "app;restart;mpi" PROCESSORS 2)

@@ -1,8 +1,8 @@
 #include "fracas/elasticity/ElementRates.hpp"
 
 #include "fracas/elasticity/CstBlockKernel.hpp"
+#include "fracas/ViewHelpers.hpp"
 
-#include <string>
 #include <utility>
 #include <vector>
 
@@ -10,13 +10,10 @@ namespace fracas::elasticity {
 
 namespace {
 
-template <class T>
-Kokkos::View<T*, MemSpace> deviceCopy(const char* label, const std::vector<T>& values) {
-  Kokkos::View<T*, MemSpace> view(std::string(label), values.size());
-  auto h = Kokkos::create_mirror_view(view);
-  for (size_t i = 0; i < values.size(); ++i) h(i) = values[i];
-  Kokkos::deep_copy(view, h);
-  return view;
+using IndexView = Kokkos::View<int*, MemSpace>;
+
+IndexView indexView(const char* label, const std::vector<int>& values) {
+  return hostFilled<IndexView>(label, values.size(), [&](size_t k) { return values[k]; });
 }
 
 // One rate's share, from the rate of every overlap node (1 fast) and the number of fast corners per element.
@@ -28,27 +25,26 @@ RateElements rateShare(const Discretization& mesh, const std::vector<char>& node
   const auto computes = [&](size_t e) { return fast ? fastCorners[e] > 0 : fastCorners[e] < 3; };
   const auto dissipates = [&](size_t e) { return fast ? fastCorners[e] > 0 : fastCorners[e] == 0; };
 
-  RateElements share;
-  std::vector<int> blocks, gatherOffsets{0}, gatherSlots, dissipating, nodes;
+  std::vector<int> blocks, dissipating, nodes;
   for (size_t e = 0; e < fastCorners.size(); ++e) {
     if (!computes(e)) continue;
     const int block = static_cast<int>(e) / kBlockElements;
     if (blocks.empty() || blocks.back() != block) blocks.push_back(block);
   }
-  for (size_t i = 0; i + 1 < offsets.extent(0); ++i) {
-    if ((nodeFast[i] != 0) == fast) {
-      nodes.push_back(static_cast<int>(i));
-      for (LO k = offsets(i); k < offsets(i + 1); ++k) gatherSlots.push_back(slots(k));
-    }
-    gatherOffsets.push_back(static_cast<int>(gatherSlots.size()));
+  // The full corner gather's rows for this rate's nodes, empty rows for the others.
+  std::vector<std::vector<LO>> slotsPerOwnedNode(offsets.extent(0) - 1);
+  for (size_t i = 0; i < slotsPerOwnedNode.size(); ++i) {
+    if ((nodeFast[i] != 0) != fast) continue;
+    nodes.push_back(static_cast<int>(i));
+    slotsPerOwnedNode[i].assign(slots.data() + offsets(i), slots.data() + offsets(i + 1));
   }
   for (size_t k = 0; k < owned.extent(0); ++k)
     if (dissipates(owned(k))) dissipating.push_back(static_cast<int>(k));
-  share.blocks = deviceCopy("rate blocks", blocks);
-  share.gather.offsets = deviceCopy<LO>("rate gather offsets", gatherOffsets);
-  share.gather.slots = deviceCopy<LO>("rate gather slots", gatherSlots);
-  share.dissipating = deviceCopy("rate dissipating elements", dissipating);
-  share.nodes = deviceCopy("rate nodes", nodes);
+  RateElements share;
+  share.blocks = indexView("rate blocks", blocks);
+  share.gather = gatherListsFromSlots(slotsPerOwnedNode);
+  share.dissipating = indexView("rate dissipating elements", dissipating);
+  share.nodes = indexView("rate nodes", nodes);
   return share;
 }
 

@@ -73,6 +73,7 @@ class ExplicitIntegrator {
   void multiRateStep();
   void addRateForces(StepRate rate, const StepState& state);
   void updateRateVelocity(StepRate rate, double halfStep);
+  void accumulateRate(StepRate rate, const StepState& end);
   void refreshOverlap();
   // Runs update(begin, end) over the owned nodes in chunks (VerletUpdates.hpp).
   template <class Update>

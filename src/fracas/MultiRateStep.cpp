@@ -113,6 +113,16 @@ void ExplicitIntegrator::updateRateVelocity(StepRate rate, double halfStep) {
   for (const auto& m : modules_) m->constrain(v, a);
 }
 
+void ExplicitIntegrator::accumulateRate(StepRate rate, const StepState& end) {
+  for (const auto& m : modules_) {
+    const StepRate own = m->stepRate();
+    if (own == StepRate::Split)
+      m->accumulateAt(rate, end);
+    else if (own == rate)
+      m->accumulate(end);
+  }
+}
+
 void ExplicitIntegrator::multiRateStep() {
   const double dt = dt_, h = dt_ / substeps_, start = time_;
   const unsigned char* rate = fastNodes_.data();
@@ -129,10 +139,7 @@ void ExplicitIntegrator::multiRateStep() {
     StepState end = currentState();
     end.time = k + 1 == substeps_ ? start + dt : start + (k + 1) * h;
     end.dt = h;
-    for (const auto& m : modules_) {
-      if (m->stepRate() == StepRate::Split) m->accumulateAt(StepRate::Fast, end);
-      if (m->stepRate() == StepRate::Fast) m->accumulate(end);
-    }
+    accumulateRate(StepRate::Fast, end);
   }
   // The positions are those of the end of the step (the last short step's import is current).
   StepState state = currentState();
@@ -141,11 +148,7 @@ void ExplicitIntegrator::multiRateStep() {
   updateRateVelocity(StepRate::Slow, 0.5 * dt);
   time_ = start + dt;
   ++step_;
-  const StepState end = currentState();
-  for (const auto& m : modules_) {
-    if (m->stepRate() == StepRate::Split) m->accumulateAt(StepRate::Slow, end);
-    if (m->stepRate() == StepRate::Slow) m->accumulate(end);
-  }
+  accumulateRate(StepRate::Slow, currentState());
 }
 
 }  // namespace fracas

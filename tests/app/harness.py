@@ -1,5 +1,6 @@
 """Shared helpers for the tests that run the fracas executable (ctest passes --fracas and --mpirun)."""
 import argparse
+import csv
 import hashlib
 import os
 import subprocess
@@ -162,6 +163,39 @@ def snapshots(h5_path):
     return out
 
 
+def h5_datasets(h5_path):
+    """Every dataset of an HDF5 file, by path, as an array."""
+    out = {}
+    with h5py.File(h5_path, "r") as f:
+        f.visititems(lambda name, obj: out.__setitem__(name, np.array(obj)) if isinstance(obj, h5py.Dataset) else None)
+    return out
+
+
+def assert_same_results(test, a, b, what, energy_tolerance=None):
+    """Two results directories hold the same run: every dataset of fields.h5, faults.h5 and traces.h5 bit for
+    bit, and energy.csv byte for byte, or (energy_tolerance, when the energies are sums in another order: other
+    ranks, threads) every entry within that fraction of its own largest value. A quadrature residual is a small
+    difference of large sums whose round-off is theirs, so it is judged against the ledger's largest entry."""
+    for name in ("fields.h5", "faults.h5", "traces.h5"):
+        da, db = h5_datasets(os.path.join(a, name)), h5_datasets(os.path.join(b, name))
+        test.assertEqual(sorted(da), sorted(db), f"{what}: {name} holds other datasets")
+        for key in da:
+            test.assertTrue(np.array_equal(da[key], db[key]), f"{what}: {name}/{key} differs")
+    if energy_tolerance is None:
+        with open(os.path.join(a, "energy.csv"), "rb") as fa, open(os.path.join(b, "energy.csv"), "rb") as fb:
+            test.assertEqual(fa.read(), fb.read(), f"{what}: energy.csv differs")
+        return
+    with open(os.path.join(a, "energy.csv")) as fa, open(os.path.join(b, "energy.csv")) as fb:
+        ra, rb = list(csv.DictReader(fa)), list(csv.DictReader(fb))
+    test.assertEqual(len(ra), len(rb))
+    columns = [c for c in ra[0] if c not in ("time", "step", "balance", "relative balance error")]
+    largest = max(abs(float(r[c])) for r in ra for c in columns)
+    for column in columns:
+        x, y = np.array([float(r[column]) for r in ra]), np.array([float(r[column]) for r in rb])
+        scale = largest if "residual" in column else max(np.abs(x).max(), 1e-300)
+        test.assertLessEqual(np.abs(x - y).max() / scale, energy_tolerance, f"{what}: energy '{column}'")
+
+
 def datasets_without_unit(h5_path):
     """The datasets of an HDF5 file that carry no "unit" attribute."""
     missing = []
@@ -196,3 +230,12 @@ class WorkDirTest(unittest.TestCase):
 
     def tearDown(self):
         self._tmp.cleanup()
+
+    def run_in(self, name, text, *args, ranks=1, check=True, timeout=600):
+        """Writes `text` as s.xml in a fresh directory `name` and runs fracas on it there (args before the scene):
+        (directory, scene path, CompletedProcess)."""
+        directory = os.path.join(self.work, name)
+        os.makedirs(directory, exist_ok=True)
+        path = write_scene(directory, "s.xml", text)
+        result = run_fracas(list(args) + [path], ranks=ranks, cwd=directory, check=check, timeout=timeout)
+        return directory, path, result

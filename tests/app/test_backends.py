@@ -5,25 +5,15 @@ same, since every kernel gathers per-item results in a fixed order. The energy b
 parallel reductions, whose order depends on the thread count: it must agree to 1e-13 of each entry's scale (of
 the largest entry for the quadrature residuals, differences of large sums). The same holds with multi-rate
 stepping (Substeps 0)."""
-import csv
 import json
 import os
 import shutil
 
-import h5py
-import numpy as np
 
 import harness
 
 ROOT = os.path.dirname(os.path.dirname(harness.HERE))
 SCENE = os.path.join(ROOT, "input", "planar_s1.0_damage_quick.xml")
-
-
-def datasets(path):
-    out = {}
-    with h5py.File(path, "r") as f:
-        f.visititems(lambda name, obj: out.__setitem__(name, np.array(obj)) if isinstance(obj, h5py.Dataset) else None)
-    return out
 
 
 class Backends(harness.WorkDirTest):
@@ -43,24 +33,7 @@ class Backends(harness.WorkDirTest):
         return os.path.join(directory, "results", "planar_s1.0_damage_quick")
 
     def assert_same_run(self, a, b, what):
-        for name in ("traces.h5", "faults.h5", "fields.h5"):
-            da, db = datasets(os.path.join(a, name)), datasets(os.path.join(b, name))
-            self.assertEqual(sorted(da), sorted(db), f"{what}: {name} holds other datasets")
-            for key in da:
-                self.assertTrue(np.array_equal(da[key], db[key]), f"{what}: {name}/{key} differs")
-        with open(os.path.join(a, "energy.csv")) as fa, open(os.path.join(b, "energy.csv")) as fb:
-            ra, rb = list(csv.DictReader(fa)), list(csv.DictReader(fb))
-        self.assertEqual(len(ra), len(rb))
-        columns = [c for c in ra[0] if c not in ("time", "step", "balance", "relative balance error")]
-        for column in columns:
-            x = np.array([float(r[column]) for r in ra])
-            y = np.array([float(r[column]) for r in rb])
-            # A quadrature residual is a small difference of large sums: its round-off is theirs, so it is
-            # judged against the ledger's largest entry; every other entry against its own.
-            scale = max(np.abs(x).max(), 1e-300)
-            if "residual" in column:
-                scale = max(abs(float(r[c])) for r in ra for c in columns)
-            self.assertLessEqual(np.abs(x - y).max() / scale, 1e-13, f"{what}: energy '{column}'")
+        harness.assert_same_results(self, a, b, what, energy_tolerance=1e-13)
 
     def compare_backends(self, substeps=None):
         os.environ["OMP_PROC_BIND"] = "false"  # Kokkos warns without it

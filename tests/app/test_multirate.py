@@ -15,7 +15,6 @@ import json
 import os
 import re
 
-import h5py
 import numpy as np
 
 import harness
@@ -38,13 +37,6 @@ def substeps(value):
     return f'<Parameter name="Substeps" type="int" value="{value}"/>'
 
 
-def datasets(path):
-    out = {}
-    with h5py.File(path, "r") as f:
-        f.visititems(lambda name, obj: out.__setitem__(name, np.array(obj)) if isinstance(obj, h5py.Dataset) else None)
-    return out
-
-
 def energy_rows(results):
     with open(os.path.join(results, "energy.csv")) as f:
         return list(csv.DictReader(f))
@@ -57,31 +49,8 @@ def summary(results):
 
 class MultiRate(harness.WorkDirTest):
     def run_scene(self, label, text, *args, ranks=1, check=True):
-        directory = os.path.join(self.work, label)
-        os.makedirs(directory, exist_ok=True)
-        path = harness.write_scene(directory, "s.xml", text)
-        result = harness.run_fracas(list(args) + [path], ranks=ranks, cwd=directory, check=check, timeout=600)
+        directory, path, result = self.run_in(label, text, *args, ranks=ranks, check=check)
         return os.path.join(directory, "results", NAME), path, result
-
-    def assert_same_bits(self, a, b, what, energy_sums_in_another_order=False):
-        for name in ("fields.h5", "faults.h5", "traces.h5"):
-            da, db = datasets(os.path.join(a, name)), datasets(os.path.join(b, name))
-            self.assertEqual(sorted(da), sorted(db), f"{what}: {name} holds other datasets")
-            for key in da:
-                self.assertTrue(np.array_equal(da[key], db[key]), f"{what}: {name}/{key} differs")
-        if not energy_sums_in_another_order:
-            with open(os.path.join(a, "energy.csv"), "rb") as fa, open(os.path.join(b, "energy.csv"), "rb") as fb:
-                self.assertEqual(fa.read(), fb.read(), f"{what}: energy.csv differs")
-            return
-        # The energies are sums over ranks: their order changes the last bits, as in a single-rate run (so the
-        # bound is against the largest entry: a residual, a difference of large sums, moves by their round-off).
-        ra, rb = energy_rows(a), energy_rows(b)
-        self.assertEqual(len(ra), len(rb))
-        columns = [c for c in ra[0] if c not in ("time", "step", "balance", "relative balance error")]
-        scale = max(abs(float(r[c])) for r in ra for c in columns)
-        for column in columns:
-            x, y = np.array([float(r[column]) for r in ra]), np.array([float(r[column]) for r in rb])
-            self.assertLessEqual(np.abs(x - y).max(), 1e-12 * scale, f"{what}: {column}")
 
     def test_one_substep_is_the_single_rate_step_bit_for_bit(self):
         # A fixed step small enough for the springs, so that the automatic ratio is 1.
@@ -90,7 +59,7 @@ class MultiRate(harness.WorkDirTest):
         multi, _, _ = self.run_scene("multi", scene(0.6, step + substeps(0)))
         self.assertEqual(summary(multi)["substeps"], 1)
         self.assertEqual(summary(single)["substeps"], 1)
-        self.assert_same_bits(single, multi, "one substep")
+        harness.assert_same_results(self, single, multi, "one substep")
 
     def test_substeps_follow_the_single_rate_rupture(self):
         single, _, _ = self.run_scene("single", scene(2.0))
@@ -100,7 +69,8 @@ class MultiRate(harness.WorkDirTest):
         self.assertGreater(m, 20)
         short_step = summary(multi)["time_step_s"] / m
         self.assertLess(short_step, summary(single)["stable_time_step_s"])
-        a, b = datasets(os.path.join(single, "faults.h5")), datasets(os.path.join(multi, "faults.h5"))
+        a = harness.h5_datasets(os.path.join(single, "faults.h5"))
+        b = harness.h5_datasets(os.path.join(multi, "faults.h5"))
         ta, tb = a["fault/rupture_time"], b["fault/rupture_time"]
         self.assertTrue(np.array_equal(ta >= 0, tb >= 0), "other fault points ruptured")
         self.assertGreater((ta >= 0).sum(), 20)
@@ -124,7 +94,8 @@ class MultiRate(harness.WorkDirTest):
         one, _, _ = self.run_scene("np1", text)
         two, _, _ = self.run_scene("np2", text, ranks=2)
         self.assertGreater(summary(two)["substeps"], 10)
-        self.assert_same_bits(one, two, "two ranks", energy_sums_in_another_order=True)
+        # The energies are sums over ranks, in another order.
+        harness.assert_same_results(self, one, two, "two ranks", energy_tolerance=1e-12)
 
     def test_stop_and_restart_gives_the_bits_of_one_run(self):
         text = scene(1.0, substeps(0), output_interval=0.25)
@@ -132,7 +103,7 @@ class MultiRate(harness.WorkDirTest):
         stopped, path, result = self.run_scene("stopped", text, "--stop-after", "40", check=False)
         self.assertEqual(result.returncode, 130, result.stdout + result.stderr)
         harness.run_fracas(["--restart", path], cwd=os.path.dirname(path), check=True, timeout=600)
-        self.assert_same_bits(through, stopped, "restart")
+        harness.assert_same_results(self, through, stopped, "restart")
 
     def test_what_it_cannot_take_is_refused(self):
         fault = harness.quick_planar_fault(0.5, 0.1).replace(

@@ -22,13 +22,6 @@ def long_scene():
 
 
 class Restart(harness.WorkDirTest):
-    def run_in(self, name, text, *args, ranks=1, check=True):
-        directory = os.path.join(self.work, name)
-        os.makedirs(directory, exist_ok=True)
-        path = harness.write_scene(directory, "s.xml", text)
-        result = harness.run_fracas(list(args) + [path], ranks=ranks, cwd=directory, check=check)
-        return directory, path, result
-
     def final_fields(self, directory):
         return harness.snapshots(os.path.join(directory, "results", "features", "fields.h5"))
 

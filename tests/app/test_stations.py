@@ -90,15 +90,8 @@ def peak(times, values):
 
 
 class Stations(harness.WorkDirTest):
-    def run_scene(self, name, text, *args, ranks=1, check=True):
-        directory = os.path.join(self.work, name)
-        os.makedirs(directory, exist_ok=True)
-        path = harness.write_scene(directory, "s.xml", text)
-        result = harness.run_fracas(list(args) + [path], ranks=ranks, cwd=directory, check=check, timeout=600)
-        return directory, path, result
-
     def check_plane_wave(self, component, speed, column):
-        directory, _, _ = self.run_scene(f"plane_{component}", strip_scene(
+        directory, _, _ = self.run_in(f"plane_{component}", strip_scene(
             component, '<Parameter name="node" type="Array(double)" value="{6000, 200}"/>'))
         results = os.path.join(directory, "results", "strip")
         stations = read_stations(os.path.join(results, "stations.h5"))
@@ -156,8 +149,8 @@ class Stations(harness.WorkDirTest):
 
     def test_fault_stations_follow_the_fault_series_on_any_rank_count_and_restart(self):
         text = planar_with_fault_stations(0.0173)
-        one, path, _ = self.run_scene("np1", text)
-        two, _, _ = self.run_scene("np2", text, ranks=2)
+        one, path, _ = self.run_in("np1", text)
+        two, _, _ = self.run_in("np2", text, ranks=2)
         results = os.path.join(one, "results", "planar_s1.0_quick")
         stations = read_stations(os.path.join(results, "stations.h5"))
         with h5py.File(os.path.join(results, "faults.h5"), "r") as f:
@@ -181,7 +174,7 @@ class Stations(harness.WorkDirTest):
                     self.assertTrue(np.array_equal(s[key], two_stations[name][key]), f"{name} {key} on 2 ranks")
 
         # Stopped at step 40 and restarted: the same records, bitwise.
-        directory, restarted, stopped = self.run_scene("stopped", text, "--stop-after", "40", check=False)
+        directory, restarted, stopped = self.run_in("stopped", text, "--stop-after", "40", check=False)
         self.assertEqual(stopped.returncode, 130, stopped.stdout + stopped.stderr)
         harness.run_fracas(["--restart", restarted], cwd=directory, check=True)
         again = read_stations(os.path.join(directory, "results", "planar_s1.0_quick", "stations.h5"))
@@ -203,12 +196,12 @@ class Stations(harness.WorkDirTest):
                          r"the scene has no fault 'main' \(faults: none\)"),
         }
         for label, (text, message) in cases.items():
-            directory, _, result = self.run_scene(label.replace(" ", "_"), text, check=False)
+            directory, _, result = self.run_in(label.replace(" ", "_"), text, check=False)
             self.assertEqual(result.returncode, 2, f"{label}: {result.stdout}{result.stderr}")
             self.assertRegex(result.stderr, message, label)
             self.assertFalse(os.path.exists(os.path.join(directory, "results")), label)
         far_off = planar_with_fault_stations(0.0173).replace("{1537, 3}", "{1537, 900}")
-        _, _, result = self.run_scene("far_off", far_off, check=False)
+        _, _, result = self.run_in("far_off", far_off, check=False)
         self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
         self.assertRegex(result.stderr, r"fault station 'faultst015'.*lies 9\d\d\.?\d* m from fault 'fault'")
 

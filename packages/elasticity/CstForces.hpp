@@ -1,6 +1,6 @@
 #pragma once
 // The element forces on this build's backend, through the blocked kernel (CstBlockKernel.hpp, whose damped path
-// the loader picks for the CPU: AVX2 or the x86-64 baseline).
+// the loader picks for the CPU: AVX-512, AVX2 or the x86-64 baseline).
 #include "fracas/Module.hpp"
 #include "fracas/elasticity/CstKernel.hpp"
 

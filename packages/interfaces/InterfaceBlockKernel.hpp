@@ -48,7 +48,7 @@ struct BlockedInterfaceForces {
     return k.table(first).cohesive;
   }
 
-  // The elastic-range path of the four interfaces from i0 (AVX2 or baseline, CpuClones.hpp). Sets general[j] for
+  // The elastic-range path of the four interfaces from i0 (AVX-512, AVX2 or baseline, CpuClones.hpp). Sets general[j] for
   // an interface it leaves to the general path (an end beyond its elastic range, or broken), whose state and
   // records it leaves as they were.
   FRACAS_CPU_CLONES void intactBlock(const int i0, bool general[B]) const {
@@ -88,7 +88,7 @@ struct BlockedInterfaceForces {
     // The law of CohesiveLaw.hpp on every end (cohesiveTractionAt: D does not grow in the elastic range,
     // contactPressure, frictionTraction, frictionHeat), then InterfaceForceKernel's work, slip rate and slot forces.
     // Its choices are selects once inlined (the build has no trapping math), so the compiler vectorises the loop
-    // in the AVX2 clone; the baseline clone keeps some branches, which measured no slower than its 2-wide vectors.
+    // in the vector clones; the baseline clone keeps some branches, which measured no slower than its 2-wide vectors.
     double next[kNumEndFields][E], heat[E], force[4][E];
     for (int e = 0; e < E; ++e) {
       const double w = 0.5 * h[e];

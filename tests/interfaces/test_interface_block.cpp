@@ -2,7 +2,7 @@
 // branches) against the general path of InterfaceForceKernel one interface at a time, on the same random states:
 // every slot force, end state, record and time must be the same to the bit. The blocked kernel runs twice: built
 // here for the x86-64 baseline alone (FRACAS_NO_CPU_CLONES), and as the library runs it (computeInterfaceForces:
-// the AVX2 clone on a CPU that has AVX2). Two mixes: one that drives most ends through damage and breaking (most
+// the widest clone the CPU has). Two mixes: one that drives most ends through damage and breaking (most
 // interfaces leave the blocked path), one that keeps most in the elastic range (most stay on it), with enough of
 // everything else (damage growth, sliding, rupture times) to cross over.
 // The test's kernels take non-const displacement views: other instantiations than the library's, so the two

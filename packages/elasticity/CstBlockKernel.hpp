@@ -2,8 +2,8 @@
 // The element forces of CstKernel.hpp in blocks of eight elements, for the common case of stiffness damping in
 // every element of the block: gather into per-element arrays, CstKernel.hpp's law on the arrays (vectorised:
 // AVX-512, AVX2 or the baseline, CpuClones.hpp), store. A block with an undamped element and the last partial
-// block go through CstForceKernel one element at a time. Both evaluate the same expressions in the same order, so the results are
-// the same to the bit (tests/physics/test_cst_block.cpp).
+// block go through CstForceKernel one element at a time. Both evaluate the same expressions in the same order, so
+// the results are the same to the bit (tests/physics/test_cst_block.cpp).
 #include "fracas/CpuClones.hpp"
 #include "fracas/elasticity/CstKernel.hpp"
 

@@ -48,9 +48,9 @@ struct BlockedInterfaceForces {
     return k.table(first).cohesive;
   }
 
-  // The elastic-range path of the four interfaces from i0 (AVX-512, AVX2 or baseline, CpuClones.hpp). Sets general[j] for
-  // an interface it leaves to the general path (an end beyond its elastic range, or broken), whose state and
-  // records it leaves as they were.
+  // The elastic-range path of the four interfaces from i0 (AVX-512, AVX2 or baseline, CpuClones.hpp). Sets
+  // general[j] for an interface it leaves to the general path (an end beyond its elastic range, or broken), whose
+  // state and records it leaves as they were.
   FRACAS_CPU_CLONES void intactBlock(const int i0, bool general[B]) const {
     const InterfaceLaw L = k.table(k.law(i0));
     const auto& s = k.s;
@@ -126,9 +126,11 @@ struct BlockedInterfaceForces {
       force[3][e] = -force[1][e];
     }
 
-    // Store: an interface left to the general path keeps its state, which that path starts from.
+    // Store: an interface left to the general path keeps its state, which that path starts from. D does not change
+    // here, so its column is not written (its cache lines stay clean).
     for (int f = 0; f < kNumEndFields; ++f)
-      for (int e = 0; e < E; ++e) s(q0 + e, f) = keep[e] ? old[f][e] : next[f][e];
+      if (f != kDamage)
+        for (int e = 0; e < E; ++e) s(q0 + e, f) = keep[e] ? old[f][e] : next[f][e];
     for (int e = 0; e < E; ++e) {  // the general path rewrites its own
       const int a = 4 * i0 + 2 * e;
       k.slot(a, 0) = force[0][e];

@@ -40,7 +40,11 @@ ExplicitIntegrator::ExplicitIntegrator(const Discretization& mesh, std::vector<s
   v_ = Teuchos::rcp(new MultiVector(mesh.ownedNodeMap(), 2));
   a_ = Teuchos::rcp(new MultiVector(mesh.ownedNodeMap(), 2));
   f_ = Teuchos::rcp(new MultiVector(mesh.ownedNodeMap(), 2));
-  uOverlap_ = Teuchos::rcp(new MultiVector(mesh.overlapNodeMap(), 2));
+  // Where no rank has ghosts (one rank), the overlap displacement is the owned one, not a copy made every step:
+  // u changes only in the drift, before the copy would be made. (The velocity changes after it, in the same step,
+  // and the modules read the overlap velocity of the drift, so that one stays a copy.)
+  overlapIsOwned_ = mesh.overlapNodeMap()->isSameAs(*mesh.ownedNodeMap());
+  uOverlap_ = overlapIsOwned_ ? u_ : Teuchos::rcp(new MultiVector(mesh.overlapNodeMap(), 2));
   if (needOverlapVelocity_) vOverlap_ = Teuchos::rcp(new MultiVector(mesh.overlapNodeMap(), 2));
 
   registry.add(nodalField("displacement", "m", true, *u_));
@@ -134,7 +138,7 @@ StepState ExplicitIntegrator::currentState() const {
 }
 
 void ExplicitIntegrator::refreshOverlap() {
-  mesh_.importToOverlap(*u_, *uOverlap_);
+  if (!overlapIsOwned_) mesh_.importToOverlap(*u_, *uOverlap_);
   if (needOverlapVelocity_) mesh_.importToOverlap(*v_, *vOverlap_);
 }
 
@@ -166,7 +170,7 @@ void ExplicitIntegrator::restored() { refreshOverlap(); }
 
 size_t ExplicitIntegrator::nodalStateBytes() const {
   size_t bytes = viewBytes(mass_, dashpots_, fastNodes_);
-  for (const auto& vector : {u_, v_, a_, f_, uOverlap_, vOverlap_})
+  for (const auto& vector : {u_, v_, a_, f_, overlapIsOwned_ ? Teuchos::null : uOverlap_, vOverlap_})
     if (!vector.is_null()) bytes += vector->getLocalLength() * vector->getNumVectors() * sizeof(double);
   return bytes;
 }

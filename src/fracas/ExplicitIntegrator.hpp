@@ -92,6 +92,7 @@ class ExplicitIntegrator {
   const Discretization& mesh_;
   std::vector<std::unique_ptr<Module>> modules_;
   bool needOverlapVelocity_ = false;
+  bool overlapIsOwned_ = false;  // no ghosts anywhere: uOverlap_ is u_
   bool hasDashpots_ = false;
   bool multiRate_ = false;
   int substeps_ = 1;

@@ -2,9 +2,8 @@
 // The nodal passes of ExplicitIntegrator's velocity-Verlet step over a range of owned nodes. Written over raw
 // columns so that the compiler vectorises them (four nodes per AVX2 instruction, eight per AVX-512, through
 // CpuClones.hpp); the expressions are those of the scalar loops they replaced, so the results are the same to the
-// bit. The partial
-// forms of multi-rate stepping select by a per-node flag; GCC vectorises the partial drift and kick, not the
-// partial velocity updates ("control flow in loop").
+// bit. The partial forms of multi-rate stepping select by a per-node flag; GCC vectorises the partial drift and
+// kick, not the partial velocity updates ("control flow in loop").
 #include "fracas/Module.hpp"
 
 namespace fracas {

@@ -1,9 +1,9 @@
 // The blocked element kernel (CstBlockKernel.hpp: eight elements at a time, the damped law vectorised) against
 // CstForceKernel one element at a time, on the same random perturbed grid: corner forces, viscous power and the
 // gathered nodal forces must be the same to the bit. The blocked kernel runs twice: built here for the x86-64
-// baseline alone (FRACAS_NO_CPU_CLONES), and as the library runs it (computeElementForces: the widest clone on a CPU
-// that has it). With damping in every element (every full block takes the vectorised path) and with damping in
-// a random 70 % of them (most blocks fall back to the element-by-element path).
+// baseline alone (FRACAS_NO_CPU_CLONES), and as the library runs it (computeElementForces: the widest clone the
+// CPU has). With damping in every element (every full block takes the vectorised path) and with damping in a
+// random 70 % of them (most blocks fall back to the element-by-element path).
 // The test's kernels take non-const displacement views: other instantiations than the library's, so the two
 // builds of the blocked code never meet under one name.
 #define FRACAS_NO_CPU_CLONES

@@ -143,8 +143,8 @@ void ExplicitIntegrator::refreshOverlap() {
 }
 
 void ExplicitIntegrator::computeAccelerations(const StepState& state) {
-  f_->putScalar(0.0);
   const NodalView f = nodal(*f_);
+  forEachNodeChunk(ClearForces(f));
   for (const auto& m : modules_) m->addForces(state, f);
   for (const auto& m : modules_)
     if (m->hasCouplingForces()) m->addCouplingForces(state, f, mass_, dashpots_);

@@ -2,6 +2,8 @@
 
 #include "fracas/CpuClones.hpp"
 
+#include <cstring>
+
 namespace fracas {
 namespace {
 
@@ -110,6 +112,11 @@ void Drift::operator()(int begin, int end) const {
     partialDrift(begin, end, dt, h, ux, uy, vx, vy, ax, ay, kicked);
   else
     drift(begin, end, dt, h, ux, uy, vx, vy, ax, ay);
+}
+
+void ClearForces::operator()(int begin, int end) const {
+  std::memset(fx + begin, 0, sizeof(double) * (end - begin));
+  std::memset(fy + begin, 0, sizeof(double) * (end - begin));
 }
 
 void Kick::operator()(int begin, int end) const { partialKick(begin, end, h, vx, vy, ax, ay, rate, which); }

@@ -24,6 +24,15 @@ struct Drift {
   void operator()(int begin, int end) const;
 };
 
+// f = 0 before the forces are summed: memset on each column's range (Tpetra's fill is a slower loop on OpenMP).
+struct ClearForces {
+  double *fx, *fy;
+
+  explicit ClearForces(NodalView f) : fx(f.data()), fy(f.data() + f.stride(1)) {}
+
+  void operator()(int begin, int end) const;
+};
+
 // v += h a for the nodes with rate[i] == which.
 struct Kick {
   double *vx, *vy;

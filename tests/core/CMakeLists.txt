@@ -6,3 +6,5 @@ fracas_add_test(NAME test_record_schedule SOURCES test_record_schedule.cpp ${PRO
                 LABELS unit output)
 fracas_add_test(NAME test_time_step_choice SOURCES test_time_step_choice.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
                 LABELS unit)
+fracas_add_test(NAME test_slot_gather SOURCES test_slot_gather.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+                LABELS unit)

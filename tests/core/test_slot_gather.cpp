@@ -1,0 +1,66 @@
+// The deterministic gather (SlotGather.hpp) against the sum it documents, written out here: node i adds
+// contributions(slots(k)) for k = offsets(i) .. offsets(i + 1) - 1 in that order, starting from 0, to its force.
+// Every force must match to the bit, for node counts around the gather's chunk of 512 nodes (none, one, a partial
+// chunk, exactly one, one more), random list lengths (empty lists included) and a non-zero starting force, on the
+// column-major nodal layout the integrator uses and on a row-major one.
+#include "fracas/SlotGather.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <random>
+#include <vector>
+
+namespace {
+
+using Contributions = Kokkos::View<double* [2], Kokkos::HostSpace>;
+using Ints = Kokkos::View<int*, Kokkos::HostSpace>;
+
+template <class Force>
+int gatherDifferences(int nodes, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> value(-1e7, 1e7);
+  std::uniform_int_distribution<int> length(0, 4);
+  Ints offsets("offsets", nodes + 1);
+  std::vector<int> flat;
+  for (int n = 0; n < nodes; ++n) {
+    offsets(n) = static_cast<int>(flat.size());
+    for (int k = length(random); k > 0; --k) flat.push_back(static_cast<int>(flat.size()));
+  }
+  offsets(nodes) = static_cast<int>(flat.size());
+  std::shuffle(flat.begin(), flat.end(), random);  // the slots of a node in no particular order
+  Ints slots("slots", flat.size());
+  Contributions contributions("contributions", flat.size());
+  for (size_t k = 0; k < flat.size(); ++k) {
+    slots(k) = flat[k];
+    contributions(k, 0) = value(random);
+    contributions(k, 1) = value(random);
+  }
+  Force force("force", nodes, 2);
+  std::vector<double> expected(2 * nodes);
+  for (int n = 0; n < nodes; ++n)
+    for (int d = 0; d < 2; ++d) {
+      force(n, d) = value(random);
+      double sum = 0.0;
+      for (int k = offsets(n); k < offsets(n + 1); ++k) sum += contributions(slots(k), d);
+      expected[2 * n + d] = force(n, d) + sum;
+    }
+  fracas::gatherSlotsOn<Kokkos::DefaultHostExecutionSpace>(offsets, slots, contributions, force);
+  Kokkos::fence();
+  int differ = 0;
+  for (int n = 0; n < nodes; ++n)
+    for (int d = 0; d < 2; ++d) differ += std::memcmp(&force(n, d), &expected[2 * n + d], sizeof(double)) != 0;
+  return differ;
+}
+
+TEST(SlotGather, SumsEachNodesSlotsInListOrder) {
+  using ColumnMajor = Kokkos::View<double**, Kokkos::LayoutLeft, Kokkos::HostSpace>;
+  using RowMajor = Kokkos::View<double**, Kokkos::LayoutRight, Kokkos::HostSpace>;
+  for (const int nodes : {0, 1, 300, 512, 513, 3000}) {
+    EXPECT_EQ(gatherDifferences<ColumnMajor>(nodes, 11 + nodes), 0) << nodes << " nodes, column-major";
+    EXPECT_EQ(gatherDifferences<RowMajor>(nodes, 29 + nodes), 0) << nodes << " nodes, row-major";
+  }
+}
+
+}  // namespace

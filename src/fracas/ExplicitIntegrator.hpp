@@ -45,7 +45,8 @@ class ExplicitIntegrator {
   void setSubsteps(int m);
   int substeps() const { return substeps_; }
   bool multiRate() const { return multiRate_; }
-  // What the nodal state takes on this rank (u, v, a, f owned; u, v overlap; mass; dashpots).
+  // What the nodal state takes on this rank (u, v, a, f owned; v overlap, and u overlap where there are ghosts;
+  // mass; dashpots).
   size_t nodalStateBytes() const;
 
   // Fresh start: initial conditions, then the forces and accelerations at t = 0.

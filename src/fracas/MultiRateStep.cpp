@@ -92,8 +92,8 @@ void ExplicitIntegrator::setSubsteps(int m) {
 }
 
 void ExplicitIntegrator::addRateForces(StepRate rate, const StepState& state) {
-  f_->putScalar(0.0);
   const NodalView f = nodal(*f_);
+  forEachNodeChunk(ClearForces(f));
   // In module order, as in the single-rate step, so that a node's sum rounds alike. Slow modules (loads) act on
   // nodes of both rates, so they add their forces in both passes; each pass keeps its own nodes' sums.
   for (const auto& m : modules_) {
@@ -141,7 +141,7 @@ void ExplicitIntegrator::multiRateStep() {
     end.dt = h;
     accumulateRate(StepRate::Fast, end);
   }
-  // The positions are those of the end of the step (the last short step's import is current).
+  // The positions are those of the end of the step (the last short step refreshed the overlap).
   StepState state = currentState();
   state.time = start;
   addRateForces(StepRate::Slow, state);

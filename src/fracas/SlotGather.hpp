@@ -1,7 +1,8 @@
 #pragma once
 // The deterministic scatter's kernel, needing nothing but Kokkos: node i sums the contributions of its slots
 // slots(offsets(i)) .. slots(offsets(i + 1) - 1) in that order and adds them to its force. No atomics, so the
-// sums are bitwise the same on every backend and thread count.
+// sums are bitwise the same on every backend and thread count. Host backends only (Serial, OpenMP): the loop is a
+// plain host function.
 #include <Kokkos_Core.hpp>
 
 #include <cstddef>
@@ -9,7 +10,7 @@
 namespace fracas {
 
 // Nodes begin to end - 1 over raw arrays (contribution c's component d at contribution[c sc + d sd], node i's
-// force at force[i fi + d fd]). A plain function, not inlined, so that every backend runs the same loop: the same
+// force at force[i fi + d fd]). A plain function, not inlined, so that both backends run the same loop: the same
 // loop written in the parallel_for's lambda ran 30 % slower inside OpenMP's outlined region.
 __attribute__((noinline)) inline void gatherSlotRange(int begin, int end, const int* __restrict offsets,
                                                       const int* __restrict slots,
@@ -30,6 +31,8 @@ __attribute__((noinline)) inline void gatherSlotRange(int begin, int end, const 
 
 template <class ExecSpace, class Offsets, class Slots, class Contributions, class Force>
 void gatherSlotsOn(const Offsets& offsets, const Slots& slots, const Contributions& contributions, const Force& force) {
+  static_assert(Kokkos::SpaceAccessibility<ExecSpace, Kokkos::HostSpace>::accessible,
+                "gatherSlotsOn runs on host execution spaces");
   const int numNodes = static_cast<int>(offsets.extent(0)) - 1;
   if (numNodes <= 0) return;
   constexpr int kNodesPerChunk = 512;

@@ -32,6 +32,15 @@ function(fracas_add_test)
   endforeach()
 endfunction()
 
+# The blocked kernels built for AVX2 alone, for the block tests (tests/portability/Avx2Kernels.hpp).
+add_library(fracas_avx2_kernels STATIC ${CMAKE_CURRENT_SOURCE_DIR}/portability/Avx2Kernels.cpp)
+target_link_libraries(fracas_avx2_kernels PUBLIC Fracas::fracas)
+target_include_directories(fracas_avx2_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/portability)
+target_compile_options(fracas_avx2_kernels PRIVATE ${FRACAS_FLOATING_POINT_OPTIONS})
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(fracas_avx2_kernels PRIVATE -mavx2)
+endif()
+
 foreach(dir core mesh output interfaces contact physics app install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -11,3 +11,4 @@ fracas_add_test(NAME test_friction_energy SOURCES test_friction_energy.cpp ${PRO
 fracas_add_test(NAME test_interface_block SOURCES test_interface_block.cpp
                 ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp LABELS unit interfaces)
 target_include_directories(test_interface_block PRIVATE ${PROJECT_SOURCE_DIR}/tests/portability)
+target_link_libraries(test_interface_block PRIVATE fracas_avx2_kernels)

@@ -8,6 +8,7 @@
 // The test's kernels take non-const displacement views: other instantiations than the library's, so the two
 // builds of the blocked code never meet under one name.
 #define FRACAS_NO_CPU_CLONES
+#include "Avx2Kernels.hpp"
 #include "PortabilityCases.hpp"
 #include "fracas/interfaces/InterfaceForces.hpp"
 
@@ -47,6 +48,11 @@ void expectSamePaths(int count, unsigned seed, const InterfaceMix& mix, int step
   runLibrary(library, steps);
   expectSame(each, blocked, "blocked (baseline) against general");
   expectSame(each, library, "library against general");
+  if (avx2KernelsRunHere()) {  // the AVX2 build, which the library runs on AVX2-only CPUs
+    Case avx2(count, seed, mix);
+    runInterfacesAvx2(avx2, steps);
+    expectSame(each, avx2, "blocked (AVX2) against general");
+  }
 }
 
 // Ends still undamaged on an interface with cohesion: almost all of them went through the blocked path at every

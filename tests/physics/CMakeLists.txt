@@ -14,3 +14,4 @@ fracas_add_test(NAME test_zone_sliding SOURCES test_zone_sliding.cpp ${main} LAB
 fracas_add_test(NAME test_cohesion_energy SOURCES test_cohesion_energy.cpp ${main} LABELS physics interfaces RANKS 1 2)
 fracas_add_test(NAME test_cst_block SOURCES test_cst_block.cpp ${main} LABELS unit)
 target_include_directories(test_cst_block PRIVATE ${PROJECT_SOURCE_DIR}/tests/portability)
+target_link_libraries(test_cst_block PRIVATE fracas_avx2_kernels)

@@ -7,6 +7,7 @@
 // The test's kernels take non-const displacement views: other instantiations than the library's, so the two
 // builds of the blocked code never meet under one name.
 #define FRACAS_NO_CPU_CLONES
+#include "Avx2Kernels.hpp"
 #include "PortabilityCases.hpp"
 #include "fracas/elasticity/CstForces.hpp"
 
@@ -50,6 +51,12 @@ void expectSamePaths(double dampedShare) {
   Kokkos::fence();
   expectSame(each, blocked, "blocked (baseline) against element by element");
   expectSame(each, library, "library against element by element");
+  if (avx2KernelsRunHere()) {  // the AVX2 build, which the library runs on AVX2-only CPUs
+    Case avx2(61, 40, 7);
+    if (dampedShare < 1.0) dampSome(avx2, dampedShare, 3);
+    runElementsAvx2(avx2);
+    expectSame(each, avx2, "blocked (AVX2) against element by element");
+  }
   size_t powered = 0;
   for (double p : flatten(each.viscousPower)) powered += p > 0.0;
   EXPECT_GT(powered, static_cast<size_t>(0.5 * dampedShare * each.numElements));  // the damping acts

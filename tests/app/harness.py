@@ -66,6 +66,19 @@ def quick_planar_fault(end_time, fault_interval):
     return text
 
 
+def param(name, value, kind="double"):
+    """One scene parameter as XML."""
+    return f'<Parameter name="{name}" type="{kind}" value="{value}"/>'
+
+
+def scene_add(text, sublist, xml):
+    """`text` with `xml` at the start of its first sublist named `sublist` (created at the top if absent)."""
+    opening = f'<ParameterList name="{sublist}">'
+    if opening not in text:
+        return text.replace('<ParameterList name="Scene">', f'<ParameterList name="Scene">{opening}{xml}</ParameterList>', 1)
+    return text.replace(opening, opening + xml, 1)
+
+
 def write_scene(directory, name, text):
     path = os.path.join(directory, name)
     with open(path, "w") as f:

@@ -7,27 +7,18 @@ the largest entry for the quadrature residuals, differences of large sums). The 
 stepping (Substeps 0)."""
 import json
 import os
-import shutil
-
 
 import harness
-
-ROOT = os.path.dirname(os.path.dirname(harness.HERE))
-SCENE = os.path.join(ROOT, "input", "planar_s1.0_damage_quick.xml")
 
 
 class Backends(harness.WorkDirTest):
     def run_with(self, label, binary, *kokkos_args, substeps=None):
         directory = os.path.join(self.work, label)
         os.makedirs(directory)
-        shutil.copy(SCENE, directory)
+        text = harness.input_scene("planar_s1.0_damage_quick")
         if substeps is not None:  # multi-rate stepping (docs/multirate.md)
-            path = os.path.join(directory, "planar_s1.0_damage_quick.xml")
-            with open(path) as f:
-                text = f.read()
-            with open(path, "w") as f:
-                f.write(text.replace('<ParameterList name="Time">', '<ParameterList name="Time"><Parameter '
-                                     f'name="Substeps" type="int" value="{substeps}"/>', 1))
+            text = harness.scene_add(text, "Time", harness.param("Substeps", substeps, "int"))
+        harness.write_scene(directory, "planar_s1.0_damage_quick.xml", text)
         harness.run_fracas(["--quiet", "planar_s1.0_damage_quick.xml"] + list(kokkos_args), cwd=directory,
                            check=True, timeout=900, fracas=binary)
         return os.path.join(directory, "results", "planar_s1.0_damage_quick")

@@ -34,7 +34,7 @@ def scene(end_time, time_extra="", output_interval=0.5):
 
 
 def substeps(value):
-    return f'<Parameter name="Substeps" type="int" value="{value}"/>'
+    return harness.param("Substeps", value, "int")
 
 
 def energy_rows(results):

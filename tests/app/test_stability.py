@@ -32,16 +32,7 @@ def read(path):
         return f.read()
 
 
-def add(text, sublist, xml):
-    """`text` with `xml` at the start of its first sublist named `sublist` (created at the top if absent)."""
-    opening = f'<ParameterList name="{sublist}">'
-    if opening not in text:
-        return text.replace('<ParameterList name="Scene">', f'<ParameterList name="Scene">{opening}{xml}</ParameterList>', 1)
-    return text.replace(opening, opening + xml, 1)
-
-
-def param(name, value, kind="double"):
-    return f'<Parameter name="{name}" type="{kind}" value="{value}"/>'
+add, param = harness.scene_add, harness.param
 
 
 def end_time(text, seconds):

@@ -1,5 +1,5 @@
 #pragma once
-// The interface forces in blocks of four interfaces (eight ends), the common case in a loop over the ends that
+// The interface forces in blocks of eight interfaces (sixteen ends), the common case in a loop over the ends that
 // the compiler vectorises, so that one instruction advances several ends. The common case: an interface with
 // cohesion whose two ends stay inside the elastic range (no damage growth in this evaluation, D < 1), the state of
 // almost every interface of a damage zone at almost every step. Any other interface (a fault's, one damaging or
@@ -7,13 +7,15 @@
 // Both paths call the same law (CohesiveLaw.hpp) and sum the work in the same order, so the results are the same
 // to the bit whichever path an interface takes (tests/interfaces/test_interface_block.cpp checks it on random states).
 // Three phases per block: gather into per-end arrays, the law on the arrays (no memory but the arrays), store
-// back; the end state is column-major (EndStateView), so each field of the eight ends is one run.
+// back; the end state is column-major (EndStateView), so each field of the sixteen ends is one run.
+// Eight interfaces, not four: the law then runs over two AVX-512 vectors (four AVX2) whose chains overlap, and
+// the gather and store of a block cost less per interface (docs/performance.md: 1.05x the whole step).
 #include "fracas/CpuClones.hpp"
 #include "fracas/interfaces/InterfaceKernel.hpp"
 
 namespace fracas::interfaces {
 
-constexpr int kBlockInterfaces = 4;
+constexpr int kBlockInterfaces = 8;
 
 template <class MemSpace, class DisplacementView>
 struct BlockedInterfaceForces {
@@ -48,7 +50,7 @@ struct BlockedInterfaceForces {
     return k.table(first).cohesive;
   }
 
-  // The elastic-range path of the four interfaces from i0 (AVX-512, AVX2 or baseline, CpuClones.hpp). Sets
+  // The elastic-range path of the B interfaces from i0 (AVX-512, AVX2 or baseline, CpuClones.hpp). Sets
   // general[j] for an interface it leaves to the general path (an end beyond its elastic range, or broken), whose
   // state and records it leaves as they were.
   FRACAS_CPU_CLONES void intactBlock(const int i0, bool general[B]) const {

@@ -1,6 +1,6 @@
 #pragma once
 // FRACAS_CPU_CLONES marks a function that GCC compiles three times on x86-64, for AVX-512, AVX2 and the baseline,
-// the dynamic loader picking what the CPU runs (the eight ends of an interface block fill one AVX-512 vector);
+// the dynamic loader picking what the CPU runs (eight ends of an interface block fill one AVX-512 vector);
 // elsewhere (and with FRACAS_NO_CPU_CLONES) it is compiled once, inline. No clone fuses multiply-adds
 // (cmake/FracasFloatingPoint.cmake), so all round alike: only the vector width differs. A marked function is never
 // inlined (the loader must pick it), so it should carry a loop's worth of work.

@@ -1,4 +1,4 @@
-// The blocked interface kernel (InterfaceBlockKernel.hpp: four interfaces at a time, the elastic range without
+// The blocked interface kernel (InterfaceBlockKernel.hpp: eight interfaces at a time, the elastic range without
 // branches) against the general path of InterfaceForceKernel one interface at a time, on the same random states:
 // every slot force, end state, record and time must be the same to the bit. The blocked kernel runs twice: built
 // here for the x86-64 baseline alone (FRACAS_NO_CPU_CLONES), and as the library runs it (computeInterfaceForces:

@@ -1,5 +1,5 @@
 #pragma once
-// The element forces of CstKernel.hpp in blocks of eight elements, for the common case of stiffness damping in
+// The element forces of CstKernel.hpp in blocks of sixteen elements, for the common case of stiffness damping in
 // every element of the block: gather into per-element arrays, CstKernel.hpp's law on the arrays (vectorised:
 // AVX-512, AVX2 or the baseline, CpuClones.hpp), store. A block with an undamped element and the last partial
 // block go through CstForceKernel one element at a time. Both evaluate the same expressions in the same order, so
@@ -9,7 +9,7 @@
 
 namespace fracas::elasticity {
 
-constexpr int kBlockElements = 8;
+constexpr int kBlockElements = 16;
 
 template <class ExecSpace, class MemSpace, class ConstNodalView>
 struct BlockedCstForces {

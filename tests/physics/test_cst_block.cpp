@@ -1,4 +1,4 @@
-// The blocked element kernel (CstBlockKernel.hpp: eight elements at a time, the damped law vectorised) against
+// The blocked element kernel (CstBlockKernel.hpp: sixteen elements at a time, the damped law vectorised) against
 // CstForceKernel one element at a time, on the same random perturbed grid: corner forces, viscous power and the
 // gathered nodal forces must be the same to the bit. The blocked kernel runs twice: built here for the x86-64
 // baseline alone (FRACAS_NO_CPU_CLONES), and as the library runs it (computeElementForces: the widest clone the
@@ -40,7 +40,7 @@ void dampSome(Case& c, double share, unsigned seed) {
 }
 
 void expectSamePaths(double dampedShare) {
-  Case each(61, 40, 7), blocked(61, 40, 7), library(61, 40, 7);  // 4880 elements: a partial last block
+  Case each(61, 41, 7), blocked(61, 41, 7), library(61, 41, 7);  // 5002 elements: a partial last block (of 10)
   if (dampedShare < 1.0)
     for (Case* c : {&each, &blocked, &library}) dampSome(*c, dampedShare, 3);
   each.each = true;
@@ -52,7 +52,7 @@ void expectSamePaths(double dampedShare) {
   expectSame(each, blocked, "blocked (baseline) against element by element");
   expectSame(each, library, "library against element by element");
   if (avx2KernelsRunHere()) {  // the AVX2 build, which the library runs on AVX2-only CPUs
-    Case avx2(61, 40, 7);
+    Case avx2(61, 41, 7);
     if (dampedShare < 1.0) dampSome(avx2, dampedShare, 3);
     runElementsAvx2(avx2);
     expectSame(each, avx2, "blocked (AVX2) against element by element");

@@ -1,2 +1,2 @@
-target_sources(fracas PRIVATE ElementFrequency.cpp ElasticityModule.cpp CstForces.cpp ElementRates.cpp GaussianPulse.cpp
+target_sources(fracas PRIVATE ElementFrequency.cpp ElasticityModule.cpp CstForces.cpp ElementRates.cpp DirectCorners.cpp GaussianPulse.cpp
                               ElasticityFactory.cpp)

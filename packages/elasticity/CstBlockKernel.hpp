@@ -87,10 +87,7 @@ struct BlockedCstForces {
     }
     for (int j = 0; j < N; ++j) {
       k.viscousPower(e0 + j) = power[j];
-      for (int a = 0; a < 3; ++a) {
-        k.cornerForces(3 * (e0 + j) + a, 0) = force[a][0][j];
-        k.cornerForces(3 * (e0 + j) + a, 1) = force[a][1][j];
-      }
+      for (int a = 0; a < 3; ++a) k.storeCorner(e0 + j, a, force[a][0][j], force[a][1][j]);
     }
   }
 };

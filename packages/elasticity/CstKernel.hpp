@@ -132,6 +132,21 @@ struct CstForceKernel {
   // Per element beta [s] where the damping acts only in a layer (Elasticity->Stiffness damping half width);
   // empty: constants.stiffnessDamping in every element.
   Kokkos::View<const double*, MemSpace> elementDamping = {};
+  // Per corner 3 e + a: the owned node whose force the corner adds into directly (its node has no other
+  // corner, DirectCorners.hpp), or -1 for its slot; empty: every corner to its slot.
+  Kokkos::View<const int*, MemSpace> cornerTarget = {};
+  Kokkos::View<double**, Kokkos::LayoutLeft, MemSpace> force = {};  // owned nodal forces, with cornerTarget
+
+  KOKKOS_INLINE_FUNCTION void storeCorner(const int e, const int a, const double fx, const double fy) const {
+    const int node = cornerTarget.extent(0) ? cornerTarget(3 * e + a) : -1;
+    if (node >= 0) {
+      force(node, 0) += fx;
+      force(node, 1) += fy;
+    } else {
+      cornerForces(3 * e + a, 0) = fx;
+      cornerForces(3 * e + a, 1) = fy;
+    }
+  }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int e) const {
     double g[3][2];
@@ -149,10 +164,7 @@ struct CstForceKernel {
     }
     double f[3][2];
     elementCornerForces(s.F, S, g, area(e), f);
-    for (int a = 0; a < 3; ++a) {
-      cornerForces(3 * e + a, 0) = f[a][0];
-      cornerForces(3 * e + a, 1) = f[a][1];
-    }
+    for (int a = 0; a < 3; ++a) storeCorner(e, a, f[a][0], f[a][1]);
   }
 
   void run(int numElements) const {

@@ -75,6 +75,7 @@ void ElasticityModule::setup(const SetupContext& context) {
   Kokkos::deep_copy(geometry_.gradN, g);
   Kokkos::deep_copy(geometry_.area, area);
   cornerForces_ = Kokkos::View<double* [2], MemSpace>("corner forces", 3 * ne);
+  direct_ = directCorners(*mesh_);
   limit_ = elasticLimit(nullptr);
 
   const LO nOwned = mesh_->numOwnedNodes();
@@ -172,8 +173,11 @@ HostCstKernel ElasticityModule::kernel(const StepState& state) const {
 }
 
 void ElasticityModule::addForces(const StepState& state, NodalView forceOwned) {
-  computeElementForces(kernel(state), mesh_->numLocalElements());
-  gatherSlots(mesh_->elementCornerGather(), cornerForces_, forceOwned);
+  HostCstKernel forces = kernel(state);
+  forces.cornerTarget = direct_.target;
+  forces.force = forceOwned;
+  computeElementForces(forces, mesh_->numLocalElements());
+  gatherSlots(direct_.shared, cornerForces_, forceOwned);
 }
 
 void ElasticityModule::accumulate(const StepState& state) {
@@ -189,6 +193,7 @@ void ElasticityModule::splitRates(const Kokkos::View<const char*, MemSpace>& fas
 void ElasticityModule::addForcesAt(StepRate rate, const StepState& state, NodalView forceOwned) {
   const RateElements& share = rate == StepRate::Fast ? rates_.fast : rates_.slow;
   // A block that holds elements of both rates is computed at both; each gather sums only its own rate's nodes.
+  // So every corner goes to its slot here (no direct corners, which would write the other rate's nodes too).
   computeElementForces(kernel(state), mesh_->numLocalElements(), share.blocks);
   gatherSlots(share.gather, cornerForces_, forceOwned);
 }

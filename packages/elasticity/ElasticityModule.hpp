@@ -9,6 +9,7 @@
 //                           "Stiffness damping half width" > 0 it acts only in the elements whose centroid lies
 //                           within that distance of the mesh lines (the faults), and only they shorten the step.
 #include "fracas/elasticity/CstForces.hpp"
+#include "fracas/elasticity/DirectCorners.hpp"
 #include "fracas/elasticity/ElementRates.hpp"
 #include "fracas/Module.hpp"
 
@@ -37,7 +38,7 @@ class ElasticityModule : public Module {
   void addLumpedMass(Kokkos::View<double*, MemSpace> mass) const override;
   MemoryUse memoryUse() const override {
     return {viewBytes(geometry_.gradN, geometry_.area, cornerForces_, viscousPower_, viscousDissipation_,
-                      massDampingDissipation_, mass_),
+                      massDampingDissipation_, mass_, direct_.target, direct_.shared.offsets, direct_.shared.slots),
             geometry_.area.extent(0), "element"};
   }
   void addNodalDamping(Kokkos::View<double* [3], MemSpace> damping) const override;
@@ -85,6 +86,7 @@ class ElasticityModule : public Module {
   std::vector<double> elementOmega2_;  // per local element, its highest frequency squared
   std::vector<char> elementDamped_;    // per local element, whether the stiffness damping acts there
   TimeStepLimit limit_;
+  DirectCorners direct_;     // single-rate stepping: the corners that add into their node directly
   ElementRates rates_;       // multi-rate stepping only
   TimeStepLimit slowLimit_;  // multi-rate stepping: over the elements of the slow nodes
 };

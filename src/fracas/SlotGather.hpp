@@ -1,8 +1,9 @@
 #pragma once
 // The deterministic scatter's kernel, needing nothing but Kokkos: node i sums the contributions of its slots
-// slots(offsets(i)) .. slots(offsets(i + 1) - 1) in that order and adds them to its force. No atomics, so the
-// sums are bitwise the same on every backend and thread count. Host backends only (Serial, OpenMP): the loop is a
-// plain host function.
+// slots(offsets(i)) .. slots(offsets(i + 1) - 1) in that order and adds them to its force. A node without slots
+// is not touched: adding 0 would change only a force of -0, and no force is -0 (the forces are cleared to +0, and
+// a sum is -0 only where both terms are). No atomics, so the sums are bitwise the same on every backend and
+// thread count. Host backends only (Serial, OpenMP): the loop is a plain host function.
 #include <Kokkos_Core.hpp>
 
 #include <cstddef>
@@ -18,8 +19,10 @@ __attribute__((noinline)) inline void gatherSlotRange(int begin, int end, const 
                                                       std::ptrdiff_t sd, double* __restrict force, std::ptrdiff_t fi,
                                                       std::ptrdiff_t fd) {
   for (int i = begin; i < end; ++i) {
+    const int first = offsets[i], last = offsets[i + 1];
+    if (first == last) continue;
     double fx = 0.0, fy = 0.0;
-    for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
+    for (int k = first; k < last; ++k) {
       const double* c = contribution + slots[k] * sc;
       fx += c[0];
       fy += c[sd];

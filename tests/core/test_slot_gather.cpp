@@ -1,8 +1,9 @@
 // The deterministic gather (SlotGather.hpp) against the sum it documents, written out here: node i adds
 // contributions(slots(k)) for k = offsets(i) .. offsets(i + 1) - 1 in that order, starting from 0, to its force.
 // Every force must match to the bit, for node counts around the gather's chunk of 512 nodes (none, one, a partial
-// chunk, exactly one, one more), random list lengths (empty lists included) and a non-zero starting force, on the
-// column-major nodal layout the integrator uses and on a row-major one.
+// chunk, exactly one, one more), random list lengths and a non-zero starting force, on the column-major nodal
+// layout the integrator uses and on a row-major one. A node with an empty list starts at -0 and must keep it: the
+// gather does not touch it (adding +0 would make it +0).
 #include "fracas/SlotGather.hpp"
 
 #include <gtest/gtest.h>
@@ -41,10 +42,11 @@ int gatherDifferences(int nodes, unsigned seed) {
   std::vector<double> expected(2 * nodes);
   for (int n = 0; n < nodes; ++n)
     for (int d = 0; d < 2; ++d) {
-      force(n, d) = value(random);
+      const bool empty = offsets(n) == offsets(n + 1);
+      force(n, d) = empty ? -0.0 : value(random);
       double sum = 0.0;
       for (int k = offsets(n); k < offsets(n + 1); ++k) sum += contributions(slots(k), d);
-      expected[2 * n + d] = force(n, d) + sum;
+      expected[2 * n + d] = empty ? force(n, d) : force(n, d) + sum;
     }
   fracas::gatherSlotsOn<Kokkos::DefaultHostExecutionSpace>(offsets, slots, contributions, force);
   Kokkos::fence();

@@ -1,0 +1,19 @@
+#pragma once
+// Element corners whose node no other element touches (every node of a damage zone, whose elements share no
+// nodes) add their force straight into that node's force, so that the corner gather sums only the shared nodes.
+// The same to the bit as gathering them: the force starts at +0 and a sum that starts at +0 is never -0, so
+// f + c (the direct write) and f + (0 + c) (the gather's row of one slot) agree for every c, -0 included.
+#include "fracas/Discretization.hpp"
+
+namespace fracas::elasticity {
+
+struct DirectCorners {
+  Kokkos::View<int*, MemSpace> target;  // per local corner 3 e + a: the owned node it adds into, or -1
+  GatherLists shared;                   // the corner gather with the rows of those nodes empty
+  int count = 0;                        // corners that write directly
+};
+
+// From the mesh's corner gather: an owned node whose list holds one slot is that corner's target.
+DirectCorners directCorners(const Discretization& mesh);
+
+}  // namespace fracas::elasticity

@@ -86,6 +86,8 @@ struct BlockedInterfaceForces {
                  (Kokkos::Experimental::fabs(slip[e]) > elasticII[e]);
     bool keep[E];
     for (int j = 0; j < B; ++j) general[j] = keep[2 * j] = keep[2 * j + 1] = leave[2 * j] | leave[2 * j + 1];
+    long long stay[E];  // keep as wide as the state, so that the store's choice is one vector select
+    for (int e = 0; e < E; ++e) stay[e] = keep[e];
 
     // The law of CohesiveLaw.hpp on every end (cohesiveTractionAt: D does not grow in the elastic range,
     // contactPressure, frictionTraction, frictionHeat), then InterfaceForceKernel's work, slip rate and slot forces.
@@ -129,10 +131,13 @@ struct BlockedInterfaceForces {
     }
 
     // Store: an interface left to the general path keeps its state, which that path starts from. D does not change
-    // here, so its column is not written (its cache lines stay clean).
-    for (int f = 0; f < kNumEndFields; ++f)
-      if (f != kDamage)
-        for (int e = 0; e < E; ++e) s(q0 + e, f) = keep[e] ? old[f][e] : next[f][e];
+    // here, so its column (the first) is not written and its cache lines stay clean. Over raw columns, without a
+    // test per field, so that each field's choice is one vector select (it was a branch per end and field).
+    static_assert(kDamage == 0, "the damage column is the first of the end state");
+    for (int f = 1; f < kNumEndFields; ++f) {
+      double* __restrict column = &s(q0, f);
+      for (int e = 0; e < E; ++e) column[e] = stay[e] ? old[f][e] : next[f][e];
+    }
     for (int e = 0; e < E; ++e) {  // the general path rewrites its own
       const int a = 4 * i0 + 2 * e;
       k.slot(a, 0) = force[0][e];

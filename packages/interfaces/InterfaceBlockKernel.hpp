@@ -13,6 +13,8 @@
 #include "fracas/CpuClones.hpp"
 #include "fracas/interfaces/InterfaceKernel.hpp"
 
+#include <stdexcept>
+
 namespace fracas::interfaces {
 
 constexpr int kBlockInterfaces = 8;
@@ -37,6 +39,7 @@ struct BlockedInterfaceForces {
 
   template <class ExecSpace>
   static void run(const InterfaceForceKernel<MemSpace, DisplacementView>& kernel, int numInterfaces) {
+    if (!kernel.slot.span_is_contiguous()) throw std::logic_error("BlockedInterfaceForces: padded slot view");
     const int blocks = (numInterfaces + B - 1) / B;
     Kokkos::parallel_for("fracas::interface_forces", Kokkos::RangePolicy<ExecSpace>(0, blocks),
                          BlockedInterfaceForces{kernel, numInterfaces});
@@ -138,13 +141,11 @@ struct BlockedInterfaceForces {
       double* __restrict column = &s(q0, f);
       for (int e = 0; e < E; ++e) column[e] = stay[e] ? old[f][e] : next[f][e];
     }
-    for (int e = 0; e < E; ++e) {  // the general path rewrites its own
-      const int a = 4 * i0 + 2 * e;
-      k.slot(a, 0) = force[0][e];
-      k.slot(a, 1) = force[1][e];
-      k.slot(a + 1, 0) = force[2][e];
-      k.slot(a + 1, 1) = force[3][e];
-    }
+    // The slots of end e are 4 e .. 4 e + 3 from the block's first (A x, A y, B x, B y; the slot view is
+    // contiguous, run() checks it), stored as one interleaved run; the general path rewrites its own.
+    double* __restrict slots = &k.slot(4 * i0, 0);
+    for (int e = 0; e < E; ++e)
+      for (int c = 0; c < 4; ++c) slots[4 * e + c] = force[c][e];
     // The records, written only when they change: friction heat, rupture time, the first weakening.
     for (int e = 0; e < E; ++e) {
       if (keep[e]) continue;

@@ -73,12 +73,17 @@ struct BlockedInterfaceForces {
         ny[e] = n[1];
         tx[e] = t[0];
         ty[e] = t[1];
-        h[e] = k.length(i);
-        elasticI[e] = k.constants(i, kElasticI);
-        elasticII[e] = k.constants(i, kElasticII);
-        stiffness[e] = k.constants(i, kFrictionStiffness);
-        fs[e] = k.fs(i, end);
       }
+    }
+    // The constants, both ends of an interface alike: runs of the columns, spread over the ends (vectorised).
+    for (int j = 0; j < B; ++j) {
+      const int i = i0 + j;
+      h[2 * j] = h[2 * j + 1] = k.length(i);
+      elasticI[2 * j] = elasticI[2 * j + 1] = k.constants(i, kElasticI);
+      elasticII[2 * j] = elasticII[2 * j + 1] = k.constants(i, kElasticII);
+      stiffness[2 * j] = stiffness[2 * j + 1] = k.constants(i, kFrictionStiffness);
+      fs[2 * j] = k.fs(i, 0);
+      fs[2 * j + 1] = k.fs(i, 1);
     }
     double old[kNumEndFields][E];
     for (int f = 0; f < kNumEndFields; ++f)

@@ -39,6 +39,9 @@ enum InterfaceField : int { kWeakeningTime, kBreakTime, kNumInterfaceFields };
 enum InterfaceConstant : int {
   kElasticI, kSofteningI, kElasticII, kSofteningII, kFrictionStiffness, kNumInterfaceConstants
 };
+// Column-major, so that each constant of consecutive interfaces is one run (InterfaceBlockKernel.hpp).
+template <class MemSpace>
+using InterfaceConstantsView = Kokkos::View<double* [kNumInterfaceConstants], Kokkos::LayoutLeft, MemSpace>;
 KOKKOS_INLINE_FUNCTION void interfaceConstants(const InterfaceLaw& L, double h, double pf,
                                                double c[kNumInterfaceConstants]) {
   const CohesiveMode I = tensileMode(L.cohesion, h), II = shearMode(L.cohesion, h);
@@ -101,7 +104,7 @@ struct InterfaceForceKernel {
   Kokkos::View<int*, MemSpace> law;               // per interface: index into table
   Kokkos::View<InterfaceLaw*, MemSpace> table;
   Kokkos::View<double*, MemSpace> length, pf;      // h [m], p^f [Pa]
-  Kokkos::View<double* [kNumInterfaceConstants], MemSpace> constants;  // interfaceConstants of each
+  InterfaceConstantsView<MemSpace> constants;      // interfaceConstants of each
   Kokkos::View<double* [2], MemSpace> fs, handover;  // per end: f_s, hand-over radius [m] (0: never)
   EndStateView<MemSpace> s;                        // (2 i + k, EndField)
   Kokkos::View<double**, MemSpace> r;              // (2 i + k, EndRecordField)

@@ -202,7 +202,7 @@ void InterfaceSet::setup(const SetupContext& context) {
     Kokkos::deep_copy(staticFriction_, h);
   }
   length_ = hostFilled<RealView>("interface length", n, [&](size_t i) { return edgeLength(localToGlobal_[i]); });
-  constants_ = Kokkos::View<double* [kNumInterfaceConstants], MemSpace>("interface constants", n);
+  constants_ = InterfaceConstantsView<MemSpace>("interface constants", n);
   {
     auto c = Kokkos::create_mirror_view(constants_);
     for (size_t i = 0; i < n; ++i) {

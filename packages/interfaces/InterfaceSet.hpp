@@ -140,7 +140,7 @@ class InterfaceSet {
   Kokkos::View<int*, MemSpace> law_, ownedA_;  // law index; 1 if this rank owns element A (energy counts it)
   Kokkos::View<InterfaceLaw*, MemSpace> lawTable_;
   Kokkos::View<double*, MemSpace> length_, offsetN_, offsetT_, frictionPenalty_;
-  Kokkos::View<double* [kNumInterfaceConstants], MemSpace> constants_;  // interfaceConstants of each
+  InterfaceConstantsView<MemSpace> constants_;  // interfaceConstants of each
   Kokkos::View<double* [2], MemSpace> staticFriction_, handover_;
   EndStateView<MemSpace> endState_;                // (2 i + k, EndField)
   Kokkos::View<double**, MemSpace> endRecord_;     // (2 i + k, EndRecordField)

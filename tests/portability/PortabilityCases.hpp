@@ -162,7 +162,7 @@ struct InterfaceCase {
   Kokkos::View<int*, Mem> law;
   Kokkos::View<interfaces::InterfaceLaw*, Mem> table;
   Kokkos::View<double*, Mem> length, pf;
-  Kokkos::View<double* [interfaces::kNumInterfaceConstants], Mem> constants;
+  interfaces::InterfaceConstantsView<Mem> constants;
   Kokkos::View<double* [2], Mem> fs, handover, slot;
   interfaces::EndStateView<Mem> state;
   Kokkos::View<double**, Mem> record, times;

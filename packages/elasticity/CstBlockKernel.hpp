@@ -50,19 +50,24 @@ struct BlockedCstForces {
   FRACAS_CPU_CLONES void dampedBlock(const int e0) const {
     // Per-element values with the element index last, so that each is one run over the block.
     double g[3][2][N], u[3][2][N], v[3][2][N], area[N], beta[N];
-    for (int j = 0; j < N; ++j) {
-      const int e = e0 + j;
-      int n[3];
-      double gj[3][2], uj[3][2], vj[3][2];
-      loadElement(e, k.elementNodes, k.gradN, n, gj);
-      cornerValues(n, k.u, uj);
-      cornerValues(n, k.v, vj);
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 2; ++c) {
-          g[a][c][j] = gj[a][c];
-          u[a][c][j] = uj[a][c];
-          v[a][c][j] = vj[a][c];
+    const int block = e0 / N;
+    const int n0 = k.blockFirstNode.extent(0) ? k.blockFirstNode(block) : -1;
+    if (n0 >= 0) {  // the block's nodes are consecutive: runs of the nodal columns (vectorised)
+      const double *ux = &k.u(0, 0), *uy = &k.u(0, 1), *vx = &k.v(0, 0), *vy = &k.v(0, 1);
+      for (int j = 0; j < N; ++j)
+        for (int a = 0; a < 3; ++a) {
+          u[a][0][j] = ux[n0 + 3 * j + a];
+          u[a][1][j] = uy[n0 + 3 * j + a];
+          v[a][0][j] = vx[n0 + 3 * j + a];
+          v[a][1][j] = vy[n0 + 3 * j + a];
         }
+    } else {
+      gatherCorners(e0, u, v);
+    }
+    for (int j = 0; j < N; ++j) {  // runs of the element columns (vectorised)
+      const int e = e0 + j;
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 2; ++c) g[a][c][j] = k.gradN(e, a, c);
       area[j] = k.area(e);
       beta[j] = damping(e);
     }
@@ -85,9 +90,35 @@ struct BlockedCstForces {
       for (int a = 0; a < 3; ++a)
         for (int c = 0; c < 2; ++c) force[a][c][j] = f[a][c];
     }
-    for (int j = 0; j < N; ++j) {
-      k.viscousPower(e0 + j) = power[j];
+    for (int j = 0; j < N; ++j) k.viscousPower(e0 + j) = power[j];
+    const int t0 = k.blockFirstTarget.extent(0) ? k.blockFirstTarget(block) : -1;
+    if (t0 >= 0) {  // every corner adds into its own node, and those are consecutive
+      double *fx = &k.force(0, 0), *fy = &k.force(0, 1);
+      for (int j = 0; j < N; ++j)
+        for (int a = 0; a < 3; ++a) {
+          fx[t0 + 3 * j + a] += force[a][0][j];
+          fy[t0 + 3 * j + a] += force[a][1][j];
+        }
+      return;
+    }
+    for (int j = 0; j < N; ++j)
       for (int a = 0; a < 3; ++a) k.storeCorner(e0 + j, a, force[a][0][j], force[a][1][j]);
+  }
+
+  // The corner displacements and velocities of the block's elements through the node lists.
+  KOKKOS_INLINE_FUNCTION void gatherCorners(const int e0, double (&u)[3][2][N], double (&v)[3][2][N]) const {
+    for (int j = 0; j < N; ++j) {
+      const int e = e0 + j;
+      int n[3];
+      double uj[3][2], vj[3][2];
+      for (int a = 0; a < 3; ++a) n[a] = k.elementNodes(e, a);
+      cornerValues(n, k.u, uj);
+      cornerValues(n, k.v, vj);
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 2; ++c) {
+          u[a][c][j] = uj[a][c];
+          v[a][c][j] = vj[a][c];
+        }
     }
   }
 };

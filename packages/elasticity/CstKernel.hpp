@@ -16,10 +16,15 @@ struct ElasticConstants {
   double stiffnessDamping;  // beta [s]
 };
 
+// Shape-function gradients per element, corner and direction; column-major, so that each component of consecutive
+// elements is one run (CstBlockKernel.hpp loads them as vectors).
+template <class MemSpace>
+using GradientView = Kokkos::View<double* [3][2], Kokkos::LayoutLeft, MemSpace>;
+
 // Shape-function gradients and area of each element in the reference configuration.
 template <class MemSpace>
 struct ElementGeometry {
-  Kokkos::View<double* [3][2], MemSpace> gradN;
+  GradientView<MemSpace> gradN;
   Kokkos::View<double*, MemSpace> area;
 };
 
@@ -123,7 +128,7 @@ template <class ExecSpace, class MemSpace, class ConstNodalView>
 struct CstForceKernel {
   using Slots = Kokkos::View<double* [2], MemSpace>;
   Kokkos::View<const int* [3], MemSpace> elementNodes;
-  Kokkos::View<const double* [3][2], MemSpace> gradN;
+  Kokkos::View<const double* [3][2], Kokkos::LayoutLeft, MemSpace> gradN;
   Kokkos::View<const double*, MemSpace> area;
   ConstNodalView u, v;  // v used only with stiffness damping
   ElasticConstants constants;
@@ -136,6 +141,10 @@ struct CstForceKernel {
   // corner, DirectCorners.hpp), or -1 for its slot; empty: every corner to its slot.
   Kokkos::View<const int*, MemSpace> cornerTarget = {};
   Kokkos::View<double**, Kokkos::LayoutLeft, MemSpace> force = {};  // owned nodal forces, with cornerTarget
+  // Per block of the blocked kernel (CstBlockKernel.hpp): n0 where element j of the block has the nodes
+  // n0 + 3 j + a (a damage zone's elements, their nodes numbered by first use), else -1; the same for the
+  // corners' direct targets. Empty: no block is taken as consecutive.
+  Kokkos::View<const int*, MemSpace> blockFirstNode = {}, blockFirstTarget = {};
 
   KOKKOS_INLINE_FUNCTION void storeCorner(const int e, const int a, const double fx, const double fy) const {
     const int node = cornerTarget.extent(0) ? cornerTarget(3 * e + a) : -1;

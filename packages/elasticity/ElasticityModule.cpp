@@ -1,5 +1,6 @@
 #include "fracas/elasticity/ElasticityModule.hpp"
 
+#include "fracas/elasticity/CstBlockKernel.hpp"
 #include "fracas/elasticity/ElementFrequency.hpp"
 #include "fracas/Errors.hpp"
 #include "fracas/Gather.hpp"
@@ -36,7 +37,7 @@ void ElasticityModule::setup(const SetupContext& context) {
                 context.initialStress.yy,       context.initialStress.xy,     damping_.stiffnessProportional};
 
   const LO ne = mesh_->numLocalElements();
-  geometry_.gradN = Kokkos::View<double* [3][2], MemSpace>("gradN", ne);
+  geometry_.gradN = GradientView<MemSpace>("gradN", ne);
   geometry_.area = Kokkos::View<double*, MemSpace>("area", ne);
   auto g = Kokkos::create_mirror_view(geometry_.gradN);
   auto area = Kokkos::create_mirror_view(geometry_.area);
@@ -75,7 +76,7 @@ void ElasticityModule::setup(const SetupContext& context) {
   Kokkos::deep_copy(geometry_.gradN, g);
   Kokkos::deep_copy(geometry_.area, area);
   cornerForces_ = Kokkos::View<double* [2], MemSpace>("corner forces", 3 * ne);
-  direct_ = directCorners(*mesh_);
+  direct_ = directCorners(*mesh_, kBlockElements);
   limit_ = elasticLimit(nullptr);
 
   const LO nOwned = mesh_->numOwnedNodes();
@@ -176,6 +177,8 @@ void ElasticityModule::addForces(const StepState& state, NodalView forceOwned) {
   HostCstKernel forces = kernel(state);
   forces.cornerTarget = direct_.target;
   forces.force = forceOwned;
+  forces.blockFirstNode = direct_.blockFirstNode;
+  forces.blockFirstTarget = direct_.blockFirstTarget;
   computeElementForces(forces, mesh_->numLocalElements());
   gatherSlots(direct_.shared, cornerForces_, forceOwned);
 }

@@ -3,7 +3,8 @@
 // gathered nodal forces must be the same to the bit. The blocked kernel runs twice: built here for the x86-64
 // baseline alone (FRACAS_NO_CPU_CLONES), and as the library runs it (computeElementForces: the widest clone the
 // CPU has). With damping in every element (every full block takes the vectorised path) and with damping in a
-// random 70 % of them (most blocks fall back to the element-by-element path).
+// random 70 % of them (most blocks fall back to the element-by-element path). And the damage zone's case: elements
+// with nodes of their own, whose corners add into their nodes directly, most blocks with consecutive nodes.
 // The test's kernels take non-const displacement views: other instantiations than the library's, so the two
 // builds of the blocked code never meet under one name.
 #define FRACAS_NO_CPU_CLONES
@@ -65,5 +66,41 @@ void expectSamePaths(double dampedShare) {
 }  // namespace
 
 TEST(CstBlock, DampedEverywhereMatchesElementByElementBitwise) { expectSamePaths(1.0); }
+
+// Every corner into its own node directly (DirectCorners.hpp), through the consecutive blocks' vector loads and
+// stores where the block's nodes are 3 e .. 3 e + 2, against element by element into slots and the gather.
+TEST(CstBlock, ElementsWithTheirOwnNodesMatchElementByElementBitwise) {
+  Case each(31, 21, 9, true), direct(31, 21, 9, true);  // 1302 elements: a partial last block
+  each.each = true;
+  each.run();
+  const int ne = direct.numElements, blocks = (ne + fracas::elasticity::kBlockElements - 1) /
+                                               fracas::elasticity::kBlockElements;
+  Kokkos::View<int*, Case::Mem> target("targets", 3 * ne), first("first nodes", blocks);
+  const auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), direct.elementNodes);
+  auto ht = Kokkos::create_mirror_view(target);
+  auto hf = Kokkos::create_mirror_view(first);
+  for (int e = 0; e < ne; ++e)
+    for (int a = 0; a < 3; ++a) ht(3 * e + a) = nodes(e, a);
+  int consecutive = 0;
+  for (int b = 0; b < blocks; ++b) {
+    const int e0 = b * fracas::elasticity::kBlockElements, n0 = nodes(e0, 0);
+    bool run = e0 + fracas::elasticity::kBlockElements <= ne;
+    for (int c = 0; c < 3 * fracas::elasticity::kBlockElements && run; ++c) run = nodes(e0 + c / 3, c % 3) == n0 + c;
+    hf(b) = run ? n0 : -1;
+    consecutive += run;
+  }
+  Kokkos::deep_copy(target, ht);
+  Kokkos::deep_copy(first, hf);
+  auto kernel = direct.kernel<fracas::ConstNodalView>();
+  kernel.cornerTarget = target;
+  kernel.force = direct.force;
+  kernel.blockFirstNode = kernel.blockFirstTarget = first;
+  fracas::elasticity::computeElementForces(kernel, ne);
+  Kokkos::fence();
+  EXPECT_EQ(bitwiseDifferences(flatten(each.viscousPower), flatten(direct.viscousPower)), 0u) << "viscous power";
+  EXPECT_EQ(bitwiseDifferences(flatten(each.force), flatten(direct.force)), 0u) << "nodal forces";
+  EXPECT_GT(consecutive, blocks / 2);          // most blocks took the consecutive loads and stores
+  EXPECT_LT(consecutive, blocks - blocks / 4);  // and a third of them (and the last) did not
+}
 
 TEST(CstBlock, DampedInPartMatchesElementByElementBitwise) { expectSamePaths(0.7); }

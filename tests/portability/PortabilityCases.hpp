@@ -41,14 +41,16 @@ inline size_t bitwiseDifferences(const std::vector<double>& a, const std::vector
 }
 
 // A perturbed structured grid of nx x ny cells (two triangles each), h = 1 m, with random displacements and
-// velocities of about 1e-3: element corner forces with stiffness damping, then the per-node gather.
+// velocities of about 1e-3: element corner forces with stiffness damping, then the per-node gather. With
+// `ownNodes` every element has three nodes of its own, as in a damage zone: element e's are 3 e .. 3 e + 2, except
+// that every third block of sixteen swaps the triples of its fourth and fifth elements.
 template <class ExecSpace>
 struct ElementCase {
   using Mem = typename ExecSpace::memory_space;
   using Nodal = Kokkos::View<double**, Kokkos::LayoutLeft, Mem>;
   int numNodes = 0, numElements = 0;
   Kokkos::View<int* [3], Mem> elementNodes;
-  Kokkos::View<double* [3][2], Mem> gradN;
+  elasticity::GradientView<Mem> gradN;
   Kokkos::View<double*, Mem> area, viscousPower;
   Nodal u, v, force;
   Kokkos::View<double* [2], Mem> corners;
@@ -56,12 +58,12 @@ struct ElementCase {
   Kokkos::View<double*, Mem> elementDamping;  // per element beta [s]; empty: the constants'
   bool each = false;                          // every element through CstForceKernel, not the blocks
 
-  ElementCase(int nx, int ny, unsigned seed) {
+  ElementCase(int nx, int ny, unsigned seed, bool ownNodes = false) {
     std::mt19937 random(seed);
     std::uniform_real_distribution<double> jitter(-0.2, 0.2), small(-1e-3, 1e-3);
-    numNodes = (nx + 1) * (ny + 1);
     numElements = 2 * nx * ny;
-    std::vector<std::array<double, 2>> X(numNodes);
+    numNodes = ownNodes ? 3 * numElements : (nx + 1) * (ny + 1);
+    std::vector<std::array<double, 2>> X((nx + 1) * (ny + 1));
     for (int j = 0; j <= ny; ++j)
       for (int i = 0; i <= nx; ++i) X[j * (nx + 1) + i] = {i + jitter(random), j + jitter(random)};
     elementNodes = decltype(elementNodes)("element nodes", numElements);
@@ -79,8 +81,9 @@ struct ElementCase {
           const auto &p = X[t[0]], &q = X[t[1]], &r = X[t[2]];
           const double twiceArea = (q[0] - p[0]) * (r[1] - p[1]) - (r[0] - p[0]) * (q[1] - p[1]);
           const double g[3][2] = {{q[1] - r[1], r[0] - q[0]}, {r[1] - p[1], p[0] - r[0]}, {p[1] - q[1], q[0] - p[0]}};
+          const int swapped = e % 48 == 3 ? e + 1 : e % 48 == 4 ? e - 1 : e;
           for (int k = 0; k < 3; ++k) {
-            hn(e, k) = t[k];
+            hn(e, k) = ownNodes ? 3 * swapped + k : t[k];
             hg(e, k, 0) = g[k][0] / twiceArea;
             hg(e, k, 1) = g[k][1] / twiceArea;
           }

@@ -151,9 +151,17 @@ struct BlockedInterfaceForces {
     double* __restrict slots = &k.slot(4 * i0, 0);
     for (int e = 0; e < E; ++e)
       for (int c = 0; c < 4; ++c) slots[4 * e + c] = force[c][e];
-    // The records, written only when they change: friction heat, rupture time, the first weakening.
+    // The records, written only when they change: friction heat, rupture time, the first weakening. Which ends
+    // might write one is found for all lanes at once (most blocks have none).
+    long long record[E], any = 0;
     for (int e = 0; e < E; ++e) {
-      if (keep[e]) continue;
+      record[e] = !stay[e] & ((next[kPath][e] > old[kPath][e]) |
+                              (Kokkos::Experimental::fabs(next[kSlipRate][e]) > k.threshold) | (old[kDamage][e] > 0.0));
+      any |= record[e];
+    }
+    if (!any) return;
+    for (int e = 0; e < E; ++e) {
+      if (!record[e]) continue;
       const int q = q0 + e, i = i0 + e / 2;
       if (next[kPath][e] > old[kPath][e]) k.r(q, kDissipatedFriction) += heat[e];
       if (Kokkos::Experimental::fabs(next[kSlipRate][e]) > k.threshold && k.r(q, kRuptureTime) < 0.0)

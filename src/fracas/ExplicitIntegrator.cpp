@@ -144,12 +144,16 @@ void ExplicitIntegrator::refreshOverlap() {
 
 void ExplicitIntegrator::computeAccelerations(const StepState& state) {
   const NodalView f = nodal(*f_);
-  forEachNodeChunk(ClearForces(f));
+  if (!forcesCleared_) forEachNodeChunk(ClearForces(f));
+  forcesCleared_ = false;
   for (const auto& m : modules_) m->addForces(state, f);
   for (const auto& m : modules_)
     if (m->hasCouplingForces()) m->addCouplingForces(state, f, mass_, dashpots_);
   const NodalView v = nodal(*v_), a = nodal(*a_);
-  forEachNodeChunk(VelocityUpdate(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_));
+  VelocityUpdate update(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_);
+  update.clearForces = true;  // nothing reads f after the update: the next call starts from these zeros
+  forEachNodeChunk(update);
+  forcesCleared_ = true;
   for (const auto& m : modules_) m->constrain(v, a);
 }
 

@@ -95,6 +95,7 @@ class ExplicitIntegrator {
   bool needOverlapVelocity_ = false;
   bool overlapIsOwned_ = false;  // no ghosts anywhere: uOverlap_ is u_
   bool hasDashpots_ = false;
+  bool forcesCleared_ = false;  // f_ is all zero (the last velocity update cleared it)
   bool multiRate_ = false;
   int substeps_ = 1;
   double dt_ = 0.0, time_ = 0.0;

@@ -94,6 +94,7 @@ void ExplicitIntegrator::setSubsteps(int m) {
 void ExplicitIntegrator::addRateForces(StepRate rate, const StepState& state) {
   const NodalView f = nodal(*f_);
   forEachNodeChunk(ClearForces(f));
+  forcesCleared_ = false;
   // In module order, as in the single-rate step, so that a node's sum rounds alike. Slow modules (loads) act on
   // nodes of both rates, so they add their forces in both passes; each pass keeps its own nodes' sums.
   for (const auto& m : modules_) {

@@ -52,13 +52,18 @@ struct Kick {
 // a = (f - C v_new) / m; without, a = f / m and v += h a. With `rate`, only for the nodes with rate[i] == which.
 struct VelocityUpdate {
   double *vx, *vy, *ax, *ay;
-  const double *fx, *fy, *mass;
+  double *fx, *fy;
+  const double* mass;
   const double* dashpots;  // (cxx, cyy, cxy) per node; null: none
   double h;
   const unsigned char* rate;
   unsigned char which;
 
-  VelocityUpdate(NodalView v, NodalView a, ConstNodalView f, Kokkos::View<const double*, MemSpace> m,
+  // With clearForces, the full updates (no rate) set f = 0 once they have read it, sparing the next step's
+  // ClearForces a pass over the nodes.
+  bool clearForces = false;
+
+  VelocityUpdate(NodalView v, NodalView a, NodalView f, Kokkos::View<const double*, MemSpace> m,
                  Kokkos::View<const double* [3], MemSpace> c, bool damped, double halfStep,
                  const unsigned char* rates = nullptr, unsigned char whichRate = 0)
       : vx(v.data()), vy(v.data() + v.stride(1)), ax(a.data()), ay(a.data() + a.stride(1)), fx(f.data()),

@@ -5,3 +5,5 @@ foreach(name bench_elastic bench_damage bench_yardstick)
   target_link_libraries(${name} PRIVATE Fracas::fracas benchmark::benchmark)
 endforeach()
 target_compile_definitions(bench_yardstick PRIVATE FRACAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Per-kernel times through Kokkos Tools (KOKKOS_PROFILE_LIBRARY=build/bench/libfracas_kernel_timer.so).
+add_library(fracas_kernel_timer MODULE KernelTimer.cpp)

@@ -7,6 +7,8 @@
 #include "fracas/CpuClones.hpp"
 #include "fracas/elasticity/CstKernel.hpp"
 
+#include <type_traits>
+
 namespace fracas::elasticity {
 
 constexpr int kBlockElements = 16;
@@ -14,6 +16,8 @@ constexpr int kBlockElements = 16;
 template <class ExecSpace, class MemSpace, class ConstNodalView>
 struct BlockedCstForces {
   static constexpr int N = kBlockElements;
+  static_assert(std::is_same_v<typename ConstNodalView::array_layout, Kokkos::LayoutLeft>,
+                "consecutive blocks read the nodal columns as runs");
   CstForceKernel<ExecSpace, MemSpace, ConstNodalView> k;
   int count;  // elements
 
@@ -62,7 +66,7 @@ struct BlockedCstForces {
           v[a][1][j] = vy[n0 + 3 * j + a];
         }
     } else {
-      gatherCorners(e0, u, v);
+      loadCornerValues(e0, u, v);
     }
     for (int j = 0; j < N; ++j) {  // runs of the element columns (vectorised)
       const int e = e0 + j;
@@ -106,7 +110,7 @@ struct BlockedCstForces {
   }
 
   // The corner displacements and velocities of the block's elements through the node lists.
-  KOKKOS_INLINE_FUNCTION void gatherCorners(const int e0, double (&u)[3][2][N], double (&v)[3][2][N]) const {
+  KOKKOS_INLINE_FUNCTION void loadCornerValues(const int e0, double (&u)[3][2][N], double (&v)[3][2][N]) const {
     for (int j = 0; j < N; ++j) {
       const int e = e0 + j;
       int n[3];

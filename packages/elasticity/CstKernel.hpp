@@ -4,8 +4,9 @@
 // Total Lagrangian, St Venant-Kirchhoff: F = I + grad u, E = (F^T F - I) / 2, S = S0 + lambda tr(E) I + 2 mu E
 // (+ beta times the same of dE/dt for stiffness-proportional damping), P = F S, f_a = -A P grad N_a. A rigid
 // rotation gives E = 0 exactly, so it makes no stress; for small strains this is linear elasticity. S0 is the
-// initial stress, the reference state. Each element writes its three corner forces to its own slots; the nodes
-// gather them in a fixed order (no atomics), so results do not depend on the backend or the thread count.
+// initial stress, the reference state. Each element writes its three corner forces to its own slots, and the nodes
+// gather them in a fixed order (no atomics); a corner whose node no other element touches adds into that node
+// directly (DirectCorners.hpp), the same to the bit. So results do not depend on the backend or the thread count.
 #include <Kokkos_Core.hpp>
 
 namespace fracas::elasticity {

@@ -38,7 +38,6 @@ DirectCorners directCorners(const Discretization& mesh, int blockSize) {
   for (int i = 0; i < numOwned; ++i) {
     if (offsets(i + 1) - offsets(i) == 1) {
       target(slots(offsets(i))) = i;
-      ++direct.count;
       continue;
     }
     for (int k = offsets(i); k < offsets(i + 1); ++k) shared[i].push_back(slots(k));

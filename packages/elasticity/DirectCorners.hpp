@@ -10,7 +10,6 @@ namespace fracas::elasticity {
 struct DirectCorners {
   Kokkos::View<int*, MemSpace> target;  // per local corner 3 e + a: the owned node it adds into, or -1
   GatherLists shared;                   // the corner gather with the rows of those nodes empty
-  int count = 0;                        // corners that write directly
   // Per block of `blockSize` elements: n0 where element j of the block has the nodes n0 + 3 j + a, else -1; the
   // same for the targets (CstForceKernel::blockFirstNode, blockFirstTarget).
   Kokkos::View<int*, MemSpace> blockFirstNode, blockFirstTarget;

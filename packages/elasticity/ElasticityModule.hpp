@@ -38,8 +38,8 @@ class ElasticityModule : public Module {
   void addLumpedMass(Kokkos::View<double*, MemSpace> mass) const override;
   MemoryUse memoryUse() const override {
     return {viewBytes(geometry_.gradN, geometry_.area, cornerForces_, viscousPower_, viscousDissipation_,
-                      massDampingDissipation_, mass_, direct_.target, direct_.shared.offsets, direct_.shared.slots, direct_.blockFirstNode,
-                      direct_.blockFirstTarget),
+                      massDampingDissipation_, mass_, direct_.target, direct_.shared.offsets,
+                      direct_.shared.slots, direct_.blockFirstNode, direct_.blockFirstTarget),
             geometry_.area.extent(0), "element"};
   }
   void addNodalDamping(Kokkos::View<double* [3], MemSpace> damping) const override;

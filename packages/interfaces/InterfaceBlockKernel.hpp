@@ -14,6 +14,7 @@
 #include "fracas/interfaces/InterfaceKernel.hpp"
 
 #include <stdexcept>
+#include <type_traits>
 
 namespace fracas::interfaces {
 
@@ -22,6 +23,9 @@ constexpr int kBlockInterfaces = 8;
 template <class MemSpace, class DisplacementView>
 struct BlockedInterfaceForces {
   static constexpr int B = kBlockInterfaces, E = 2 * kBlockInterfaces;
+  static_assert(std::is_same_v<typename decltype(InterfaceForceKernel<MemSpace, DisplacementView>::slot)::array_layout,
+                               Kokkos::LayoutRight>,
+                "the slot forces are stored as row-major runs");
   InterfaceForceKernel<MemSpace, DisplacementView> k;
   int count;  // interfaces
 
@@ -146,8 +150,9 @@ struct BlockedInterfaceForces {
       double* __restrict column = &s(q0, f);
       for (int e = 0; e < E; ++e) column[e] = stay[e] ? old[f][e] : next[f][e];
     }
-    // The slots of end e are 4 e .. 4 e + 3 from the block's first (A x, A y, B x, B y; the slot view is
-    // contiguous, run() checks it), stored as one interleaved run; the general path rewrites its own.
+    // End e's two slot rows (A, then B; x and y each) are the doubles 4 e .. 4 e + 3 from the block's first (the
+    // slot view is row-major, asserted above, and unpadded, run() checks it), stored as one interleaved run; the
+    // general path rewrites its own.
     double* __restrict slots = &k.slot(4 * i0, 0);
     for (int e = 0; e < E; ++e)
       for (int c = 0; c < 4; ++c) slots[4 * e + c] = force[c][e];
@@ -155,8 +160,9 @@ struct BlockedInterfaceForces {
     // might write one is found for all lanes at once (most blocks have none).
     long long record[E], any = 0;
     for (int e = 0; e < E; ++e) {
-      record[e] = !stay[e] & ((next[kPath][e] > old[kPath][e]) |
-                              (Kokkos::Experimental::fabs(next[kSlipRate][e]) > k.threshold) | (old[kDamage][e] > 0.0));
+      record[e] = (stay[e] == 0) & ((next[kPath][e] > old[kPath][e]) |
+                                    (Kokkos::Experimental::fabs(next[kSlipRate][e]) > k.threshold) |
+                                    (old[kDamage][e] > 0.0));
       any |= record[e];
     }
     if (!any) return;

@@ -1,7 +1,8 @@
 #pragma once
 // The deterministic scatter: every module writes one contribution per slot (per element corner, per edge end,
-// ...) and each owned node sums its slots in the fixed order of its gather list (SlotGather.hpp). No atomics, so
-// the sums are bitwise the same on every backend, thread count and rank count.
+// ...) and each owned node sums its slots in the fixed order of its gather list (SlotGather.hpp); only an element
+// corner whose node has no other contribution of its module adds into the node directly (DirectCorners.hpp). No
+// atomics, so the sums are bitwise the same on every backend, thread count and rank count.
 #include "fracas/Discretization.hpp"
 #include "fracas/SlotGather.hpp"
 

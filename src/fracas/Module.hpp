@@ -83,7 +83,10 @@ class Module {
   // is at rest until a wave from a nucleation patch reaches it (see faults::CausalityGuard).
   virtual bool disturbsEverywhere() const { return false; }
 
-  // Adds this module's forces on owned nodes (dashpot forces excluded: see addNodalDamping).
+  // Adds this module's forces on owned nodes (dashpot forces excluded: see addNodalDamping). Add into forceOwned
+  // (+= or -=), never assign or scale it: every node's force starts at +0 and, only ever summed, is never -0, which
+  // the exact shortcuts of the gather rely on (DirectCorners.hpp, SlotGather.hpp). Its values are there only in
+  // this call and addCouplingForces: the integrator's velocity update sets them back to zero.
   virtual void addForces(const StepState& state, NodalView forceOwned) = 0;
 
   // Forces that respond to the sum of all other forces (split-node fault tractions), added after every module's

@@ -68,9 +68,10 @@ void expectSamePaths(double dampedShare) {
 TEST(CstBlock, DampedEverywhereMatchesElementByElementBitwise) { expectSamePaths(1.0); }
 
 // Every corner into its own node directly (DirectCorners.hpp), through the consecutive blocks' vector loads and
-// stores where the block's nodes are 3 e .. 3 e + 2, against element by element into slots and the gather.
+// stores where the block's nodes are 3 e .. 3 e + 2, against element by element into slots and the gather; the
+// blocked kernel as the library runs it and built here for the baseline.
 TEST(CstBlock, ElementsWithTheirOwnNodesMatchElementByElementBitwise) {
-  Case each(31, 21, 9, true), direct(31, 21, 9, true);  // 1302 elements: a partial last block
+  Case each(31, 21, 9, true), direct(31, 21, 9, true), baseline(31, 21, 9, true);  // 1302: a partial last block
   each.each = true;
   each.run();
   const int ne = direct.numElements, blocks = (ne + fracas::elasticity::kBlockElements - 1) /
@@ -91,16 +92,24 @@ TEST(CstBlock, ElementsWithTheirOwnNodesMatchElementByElementBitwise) {
   }
   Kokkos::deep_copy(target, ht);
   Kokkos::deep_copy(first, hf);
-  auto kernel = direct.kernel<fracas::ConstNodalView>();
-  kernel.cornerTarget = target;
-  kernel.force = direct.force;
-  kernel.blockFirstNode = kernel.blockFirstTarget = first;
-  fracas::elasticity::computeElementForces(kernel, ne);
+  const auto directly = [&](auto kernel, Case& c) {
+    kernel.cornerTarget = target;
+    kernel.force = c.force;
+    kernel.blockFirstNode = kernel.blockFirstTarget = first;
+    return kernel;
+  };
+  fracas::elasticity::computeElementForces(directly(direct.kernel<fracas::ConstNodalView>(), direct), ne);
+  fracas::elasticity::BlockedCstForces<fracas::ExecSpace, Case::Mem, Case::Nodal>::run(
+      directly(baseline.kernel(), baseline), ne);
   Kokkos::fence();
-  EXPECT_EQ(bitwiseDifferences(flatten(each.viscousPower), flatten(direct.viscousPower)), 0u) << "viscous power";
-  EXPECT_EQ(bitwiseDifferences(flatten(each.force), flatten(direct.force)), 0u) << "nodal forces";
-  EXPECT_GT(consecutive, blocks / 2);          // most blocks took the consecutive loads and stores
-  EXPECT_LT(consecutive, blocks - blocks / 4);  // and a third of them (and the last) did not
+  for (const Case* c : {&direct, &baseline}) {
+    const char* what = c == &direct ? "library" : "baseline";
+    EXPECT_EQ(bitwiseDifferences(flatten(each.viscousPower), flatten(c->viscousPower)), 0u) << what << ": power";
+    EXPECT_EQ(bitwiseDifferences(flatten(each.force), flatten(c->force)), 0u) << what << ": nodal forces";
+  }
+  // The fixture has both kinds of block: most consecutive, a third of them (and the last) not.
+  EXPECT_GT(consecutive, blocks / 2);
+  EXPECT_LT(consecutive, blocks - blocks / 4);
 }
 
 TEST(CstBlock, DampedInPartMatchesElementByElementBitwise) { expectSamePaths(0.7); }

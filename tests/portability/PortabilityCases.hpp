@@ -81,7 +81,7 @@ struct ElementCase {
           const auto &p = X[t[0]], &q = X[t[1]], &r = X[t[2]];
           const double twiceArea = (q[0] - p[0]) * (r[1] - p[1]) - (r[0] - p[0]) * (q[1] - p[1]);
           const double g[3][2] = {{q[1] - r[1], r[0] - q[0]}, {r[1] - p[1], p[0] - r[0]}, {p[1] - q[1], q[0] - p[0]}};
-          const int swapped = e % 48 == 3 ? e + 1 : e % 48 == 4 ? e - 1 : e;
+          const int swapped = e % 48 == 3 && e + 1 < numElements ? e + 1 : e % 48 == 4 ? e - 1 : e;
           for (int k = 0; k < 3; ++k) {
             hn(e, k) = ownNodes ? 3 * swapped + k : t[k];
             hg(e, k, 0) = g[k][0] / twiceArea;

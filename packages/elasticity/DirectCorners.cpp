@@ -1,30 +1,23 @@
 #include "fracas/elasticity/DirectCorners.hpp"
 
+#include "fracas/ViewHelpers.hpp"
+
 #include <string>
 #include <vector>
 
 namespace fracas::elasticity {
 
-namespace {
-
-// Per block: v0 where the block's values (3 per element) are v0, v0 + 1, ..., else -1; a partial last block -1.
-template <class Values>
-Kokkos::View<int*, MemSpace> firstOfConsecutive(const std::string& label, const Values& corner, int numElements,
-                                                int blockSize) {
-  const int blocks = (numElements + blockSize - 1) / blockSize;
-  Kokkos::View<int*, MemSpace> first(label, blocks);
-  const auto host = Kokkos::create_mirror_view(first);
-  for (int b = 0; b < blocks; ++b) {
-    const int e0 = b * blockSize, v0 = corner(3 * e0);
-    bool consecutive = e0 + blockSize <= numElements && v0 >= 0;
-    for (int c = 0; c < 3 * blockSize && consecutive; ++c) consecutive = corner(3 * e0 + c) == v0 + c;
-    host(b) = consecutive ? v0 : -1;
+std::vector<int> consecutiveBlockStarts(const std::vector<int>& cornerValues, int blockSize) {
+  const int numElements = static_cast<int>(cornerValues.size()) / 3;
+  std::vector<int> first((numElements + blockSize - 1) / blockSize, -1);
+  for (size_t b = 0; b < first.size(); ++b) {
+    const int c0 = 3 * blockSize * static_cast<int>(b), v0 = cornerValues[c0];
+    bool consecutive = c0 + 3 * blockSize <= 3 * numElements && v0 >= 0;
+    for (int c = 0; c < 3 * blockSize && consecutive; ++c) consecutive = cornerValues[c0 + c] == v0 + c;
+    if (consecutive) first[b] = v0;
   }
-  Kokkos::deep_copy(first, host);
   return first;
 }
-
-}  // namespace
 
 DirectCorners directCorners(const Discretization& mesh, int blockSize) {
   const auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.elementCornerGather().offsets);
@@ -45,11 +38,16 @@ DirectCorners directCorners(const Discretization& mesh, int blockSize) {
   Kokkos::deep_copy(direct.target, target);
   direct.shared = gatherListsFromSlots(shared);
   const auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.elementNodes());
-  const int ne = mesh.numLocalElements();
-  direct.blockFirstNode = firstOfConsecutive(
-      "consecutive block nodes", [&](int c) { return static_cast<int>(nodes(c / 3, c % 3)); }, ne, blockSize);
-  direct.blockFirstTarget = firstOfConsecutive("consecutive block targets", [&](int c) { return target(c); }, ne,
-                                               blockSize);
+  std::vector<int> cornerNodes(3 * mesh.numLocalElements()), cornerTargets(cornerNodes.size());
+  for (size_t c = 0; c < cornerNodes.size(); ++c) {
+    cornerNodes[c] = nodes(c / 3, c % 3);
+    cornerTargets[c] = target(c);
+  }
+  const auto toView = [](const std::string& label, const std::vector<int>& values) {
+    return hostFilled<Kokkos::View<int*, MemSpace>>(label, values.size(), [&](size_t b) { return values[b]; });
+  };
+  direct.blockFirstNode = toView("consecutive block nodes", consecutiveBlockStarts(cornerNodes, blockSize));
+  direct.blockFirstTarget = toView("consecutive block targets", consecutiveBlockStarts(cornerTargets, blockSize));
   return direct;
 }
 

@@ -5,6 +5,8 @@
 // f + c (the direct write) and f + (0 + c) (the gather's row of one slot) agree for every c, -0 included.
 #include "fracas/Discretization.hpp"
 
+#include <vector>
+
 namespace fracas::elasticity {
 
 struct DirectCorners {
@@ -17,5 +19,9 @@ struct DirectCorners {
 
 // From the mesh's corner gather: an owned node whose list holds one slot is that corner's target.
 DirectCorners directCorners(const Discretization& mesh, int blockSize);
+
+// Per block of `blockSize` elements, from one value per corner (values[3 e + a]): v0 where the block's values are
+// v0, v0 + 1, ..., v0 + 3 blockSize - 1 with v0 >= 0, else -1 (a partial last block too).
+std::vector<int> consecutiveBlockStarts(const std::vector<int>& cornerValues, int blockSize);
 
 }  // namespace fracas::elasticity

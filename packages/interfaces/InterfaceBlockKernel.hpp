@@ -96,10 +96,13 @@ struct BlockedInterfaceForces {
     for (int e = 0; e < E; ++e)
       leave[e] = (old[kDamage][e] >= 1.0) | (opening[e] > elasticI[e]) |
                  (Kokkos::Experimental::fabs(slip[e]) > elasticII[e]);
-    bool keep[E];
-    for (int j = 0; j < B; ++j) general[j] = keep[2 * j] = keep[2 * j + 1] = leave[2 * j] | leave[2 * j + 1];
-    long long stay[E];  // keep as wide as the state, so that the store's choice is one vector select
-    for (int e = 0; e < E; ++e) stay[e] = keep[e];
+    // The ends that keep their state (their interface goes to the general path): a mask as wide as the state, so
+    // that the store's choice is one vector select (a bool mask made it a branch per end and field).
+    long long stay[E];
+    for (int j = 0; j < B; ++j) {
+      stay[2 * j] = stay[2 * j + 1] = leave[2 * j] | leave[2 * j + 1];
+      general[j] = stay[2 * j] != 0;
+    }
 
     // The law of CohesiveLaw.hpp on every end (cohesiveTractionAt: D does not grow in the elastic range,
     // contactPressure, frictionTraction, frictionHeat), then InterfaceForceKernel's work, slip rate and slot forces.
@@ -144,7 +147,7 @@ struct BlockedInterfaceForces {
 
     // Store: an interface left to the general path keeps its state, which that path starts from. D does not change
     // here, so its column (the first) is not written and its cache lines stay clean. Over raw columns, without a
-    // test per field, so that each field's choice is one vector select (it was a branch per end and field).
+    // test per field, so that each field's choice is one vector select.
     static_assert(kDamage == 0, "the damage column is the first of the end state");
     for (int f = 1; f < kNumEndFields; ++f) {
       double* __restrict column = &s(q0, f);

@@ -150,10 +150,8 @@ void ExplicitIntegrator::computeAccelerations(const StepState& state) {
   for (const auto& m : modules_)
     if (m->hasCouplingForces()) m->addCouplingForces(state, f, mass_, dashpots_);
   const NodalView v = nodal(*v_), a = nodal(*a_);
-  VelocityUpdate update(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_);
-  update.clearForces = true;  // nothing reads f after the update: the next call starts from these zeros
-  forEachNodeChunk(update);
-  forcesCleared_ = true;
+  forEachNodeChunk(VelocityUpdate(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_));
+  forcesCleared_ = true;  // the full update leaves f at zero (nothing reads it after the update)
   for (const auto& m : modules_) m->constrain(v, a);
 }
 

@@ -54,19 +54,11 @@ FRACAS_CPU_CLONES void partialKick(int begin, int end, double h, double* __restr
   }
 }
 
+// The full updates (every node) read f and leave it at zero, in the same pass: the next step's sums start from it.
 FRACAS_CPU_CLONES void dampedUpdate(int begin, int end, double h, double* __restrict vx, double* __restrict vy,
-                                    double* __restrict ax, double* __restrict ay, const double* __restrict fx,
-                                    const double* __restrict fy, const double* __restrict mass,
+                                    double* __restrict ax, double* __restrict ay, double* __restrict fx,
+                                    double* __restrict fy, const double* __restrict mass,
                                     const double* __restrict c) {
-  for (int i = begin; i < end; ++i)
-    dampedNode(mass[i], c + 3 * i, h, vx[i], vy[i], fx[i], fy[i], vx[i], vy[i], ax[i], ay[i]);
-}
-
-// The same, then f = 0 (in the same pass: the next step's sums start from it).
-FRACAS_CPU_CLONES void dampedUpdateClearing(int begin, int end, double h, double* __restrict vx,
-                                            double* __restrict vy, double* __restrict ax, double* __restrict ay,
-                                            double* __restrict fx, double* __restrict fy,
-                                            const double* __restrict mass, const double* __restrict c) {
   for (int i = begin; i < end; ++i) {
     dampedNode(mass[i], c + 3 * i, h, vx[i], vy[i], fx[i], fy[i], vx[i], vy[i], ax[i], ay[i]);
     fx[i] = 0.0;
@@ -75,20 +67,8 @@ FRACAS_CPU_CLONES void dampedUpdateClearing(int begin, int end, double h, double
 }
 
 FRACAS_CPU_CLONES void undampedUpdate(int begin, int end, double h, double* __restrict vx, double* __restrict vy,
-                                      double* __restrict ax, double* __restrict ay, const double* __restrict fx,
-                                      const double* __restrict fy, const double* __restrict mass) {
-  for (int i = begin; i < end; ++i) {
-    ax[i] = fx[i] / mass[i];
-    vx[i] += h * ax[i];
-    ay[i] = fy[i] / mass[i];
-    vy[i] += h * ay[i];
-  }
-}
-
-FRACAS_CPU_CLONES void undampedUpdateClearing(int begin, int end, double h, double* __restrict vx,
-                                              double* __restrict vy, double* __restrict ax, double* __restrict ay,
-                                              double* __restrict fx, double* __restrict fy,
-                                              const double* __restrict mass) {
+                                      double* __restrict ax, double* __restrict ay, double* __restrict fx,
+                                      double* __restrict fy, const double* __restrict mass) {
   for (int i = begin; i < end; ++i) {
     ax[i] = fx[i] / mass[i];
     vx[i] += h * ax[i];
@@ -152,12 +132,8 @@ void VelocityUpdate::operator()(int begin, int end) const {
     partialDampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, dashpots, rate, which);
   else if (rate)
     partialUndampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, rate, which);
-  else if (dashpots && clearForces)
-    dampedUpdateClearing(begin, end, h, vx, vy, ax, ay, fx, fy, mass, dashpots);
   else if (dashpots)
     dampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, dashpots);
-  else if (clearForces)
-    undampedUpdateClearing(begin, end, h, vx, vy, ax, ay, fx, fy, mass);
   else
     undampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass);
 }

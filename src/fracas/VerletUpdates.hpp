@@ -49,7 +49,9 @@ struct Kick {
 };
 
 // The second half, after the forces: with nodal dashpots C, (m I + h C) v_new = m v + h f and
-// a = (f - C v_new) / m; without, a = f / m and v += h a. With `rate`, only for the nodes with rate[i] == which.
+// a = (f - C v_new) / m; without, a = f / m and v += h a. Without `rate`, every node, and f is left at zero (the
+// next step's sums start from it, with no clearing pass of their own); with `rate`, only the nodes with
+// rate[i] == which, and f as it was (multi-rate stepping clears its own).
 struct VelocityUpdate {
   double *vx, *vy, *ax, *ay;
   double *fx, *fy;
@@ -58,10 +60,6 @@ struct VelocityUpdate {
   double h;
   const unsigned char* rate;
   unsigned char which;
-
-  // With clearForces, the full updates (no rate) set f = 0 once they have read it, sparing the next step's
-  // ClearForces a pass over the nodes.
-  bool clearForces = false;
 
   VelocityUpdate(NodalView v, NodalView a, NodalView f, Kokkos::View<const double*, MemSpace> m,
                  Kokkos::View<const double* [3], MemSpace> c, bool damped, double halfStep,

@@ -11,12 +11,14 @@
 #include "Avx2Kernels.hpp"
 #include "PortabilityCases.hpp"
 #include "fracas/elasticity/CstForces.hpp"
+#include "fracas/elasticity/DirectCorners.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <random>
 #include <string>
+#include <vector>
 
 using namespace fracas::portability;
 
@@ -76,20 +78,18 @@ TEST(CstBlock, ElementsWithTheirOwnNodesMatchElementByElementBitwise) {
   each.run();
   const int ne = direct.numElements, blocks = (ne + fracas::elasticity::kBlockElements - 1) /
                                                fracas::elasticity::kBlockElements;
+  // Every node has one element, so every corner's target is its node (owned = overlap here).
   Kokkos::View<int*, Case::Mem> target("targets", 3 * ne), first("first nodes", blocks);
   const auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), direct.elementNodes);
+  std::vector<int> cornerNodes(3 * ne);
+  for (int c = 0; c < 3 * ne; ++c) cornerNodes[c] = nodes(c / 3, c % 3);
+  const std::vector<int> starts =
+      fracas::elasticity::consecutiveBlockStarts(cornerNodes, fracas::elasticity::kBlockElements);
   auto ht = Kokkos::create_mirror_view(target);
   auto hf = Kokkos::create_mirror_view(first);
-  for (int e = 0; e < ne; ++e)
-    for (int a = 0; a < 3; ++a) ht(3 * e + a) = nodes(e, a);
+  for (int c = 0; c < 3 * ne; ++c) ht(c) = cornerNodes[c];
   int consecutive = 0;
-  for (int b = 0; b < blocks; ++b) {
-    const int e0 = b * fracas::elasticity::kBlockElements, n0 = nodes(e0, 0);
-    bool run = e0 + fracas::elasticity::kBlockElements <= ne;
-    for (int c = 0; c < 3 * fracas::elasticity::kBlockElements && run; ++c) run = nodes(e0 + c / 3, c % 3) == n0 + c;
-    hf(b) = run ? n0 : -1;
-    consecutive += run;
-  }
+  for (int b = 0; b < blocks; ++b) consecutive += (hf(b) = starts[b]) >= 0;
   Kokkos::deep_copy(target, ht);
   Kokkos::deep_copy(first, hf);
   const auto directly = [&](auto kernel, Case& c) {
@@ -113,3 +113,16 @@ TEST(CstBlock, ElementsWithTheirOwnNodesMatchElementByElementBitwise) {
 }
 
 TEST(CstBlock, DampedInPartMatchesElementByElementBitwise) { expectSamePaths(0.7); }
+
+// The rule that marks a block consecutive, on hand-made corner values (blocks of two elements: six corners).
+TEST(DirectCorners, ConsecutiveBlockStartsOnlyWhereEveryCornerFollows) {
+  using fracas::elasticity::consecutiveBlockStarts;
+  const std::vector<int> values = {6, 7, 8, 9, 10, 11,    // consecutive from 6
+                                   0, 1, 2, 3, 5, 4,      // two corners swapped
+                                   -1, 0, 1, 2, 3, 4,     // a corner without a target
+                                   12, 13, 14, 15, 16, 17,  // consecutive from 12
+                                   20, 21, 22};           // a partial last block
+  EXPECT_EQ(consecutiveBlockStarts(values, 2), (std::vector<int>{6, -1, -1, 12, -1}));
+  EXPECT_EQ(consecutiveBlockStarts(values, 1), (std::vector<int>{6, 9, 0, -1, -1, 2, 12, 15, 20}));
+  EXPECT_TRUE(consecutiveBlockStarts({}, 16).empty());
+}

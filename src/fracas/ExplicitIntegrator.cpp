@@ -40,12 +40,13 @@ ExplicitIntegrator::ExplicitIntegrator(const Discretization& mesh, std::vector<s
   v_ = Teuchos::rcp(new MultiVector(mesh.ownedNodeMap(), 2));
   a_ = Teuchos::rcp(new MultiVector(mesh.ownedNodeMap(), 2));
   f_ = Teuchos::rcp(new MultiVector(mesh.ownedNodeMap(), 2));
-  // Where no rank has ghosts (one rank), the overlap displacement is the owned one, not a copy made every step:
-  // u changes only in the drift, before the copy would be made. (The velocity changes after it, in the same step,
-  // and the modules read the overlap velocity of the drift, so that one stays a copy.)
-  overlapIsOwned_ = mesh.overlapNodeMap()->isSameAs(*mesh.ownedNodeMap());
-  uOverlap_ = overlapIsOwned_ ? u_ : Teuchos::rcp(new MultiVector(mesh.overlapNodeMap(), 2));
-  if (needOverlapVelocity_) vOverlap_ = Teuchos::rcp(new MultiVector(mesh.overlapNodeMap(), 2));
+  // Where no rank has ghosts (one rank), the overlap vectors are the owned ones, not copies made every step: u
+  // changes only in the drift, before the copy would be made, and v only in the velocity update, after the last
+  // module read it (modules read the overlap velocity in addForces only). Multi-rate stepping reads it across
+  // updates, so splitRates makes the velocity's a copy again.
+  const bool overlapIsOwned = mesh.overlapNodeMap()->isSameAs(*mesh.ownedNodeMap());
+  uOverlap_ = overlapIsOwned ? u_ : Teuchos::rcp(new MultiVector(mesh.overlapNodeMap(), 2));
+  if (needOverlapVelocity_) vOverlap_ = overlapIsOwned ? v_ : Teuchos::rcp(new MultiVector(mesh.overlapNodeMap(), 2));
 
   registry.add(nodalField("displacement", "m", true, *u_));
   registry.add(nodalField("velocity", "m/s", true, *v_));
@@ -138,19 +139,20 @@ StepState ExplicitIntegrator::currentState() const {
 }
 
 void ExplicitIntegrator::refreshOverlap() {
-  if (!overlapIsOwned_) mesh_.importToOverlap(*u_, *uOverlap_);
-  if (needOverlapVelocity_) mesh_.importToOverlap(*v_, *vOverlap_);
+  if (uOverlap_ != u_) mesh_.importToOverlap(*u_, *uOverlap_);
+  if (needOverlapVelocity_ && vOverlap_ != v_) mesh_.importToOverlap(*v_, *vOverlap_);
 }
 
 void ExplicitIntegrator::computeAccelerations(const StepState& state) {
   const NodalView f = nodal(*f_);
-  if (!forcesCleared_) forEachNodeChunk(ClearForces(f));
+  if (!forcesCleared_) forEachNodeChunk("fracas::clear_forces", ClearForces(f));
   forcesCleared_ = false;
   for (const auto& m : modules_) m->addForces(state, f);
   for (const auto& m : modules_)
     if (m->hasCouplingForces()) m->addCouplingForces(state, f, mass_, dashpots_);
   const NodalView v = nodal(*v_), a = nodal(*a_);
-  forEachNodeChunk(VelocityUpdate(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_));
+  forEachNodeChunk("fracas::velocity_update",
+                   VelocityUpdate(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_));
   forcesCleared_ = true;  // the full update leaves f at zero (nothing reads it after the update)
   for (const auto& m : modules_) m->constrain(v, a);
 }
@@ -172,7 +174,8 @@ void ExplicitIntegrator::restored() { refreshOverlap(); }
 
 size_t ExplicitIntegrator::nodalStateBytes() const {
   size_t bytes = viewBytes(mass_, dashpots_, fastNodes_);
-  for (const auto& vector : {u_, v_, a_, f_, overlapIsOwned_ ? Teuchos::null : uOverlap_, vOverlap_})
+  for (const auto& vector : {u_, v_, a_, f_, uOverlap_ == u_ ? Teuchos::null : uOverlap_,
+                              vOverlap_ == v_ ? Teuchos::null : vOverlap_})
     if (!vector.is_null()) bytes += vector->getLocalLength() * vector->getNumVectors() * sizeof(double);
   return bytes;
 }
@@ -183,7 +186,7 @@ void ExplicitIntegrator::step() {
     return;
   }
   const double dt = dt_;
-  forEachNodeChunk(Drift(nodal(*u_), nodal(*v_), nodal(*a_), dt));
+  forEachNodeChunk("fracas::drift", Drift(nodal(*u_), nodal(*v_), nodal(*a_), dt));
   refreshOverlap();
   computeAccelerations(currentState());
   time_ += dt;

@@ -76,13 +76,13 @@ class ExplicitIntegrator {
   void updateRateVelocity(StepRate rate, double halfStep);
   void accumulateRate(StepRate rate, const StepState& end);
   void refreshOverlap();
-  // Runs update(begin, end) over the owned nodes in chunks (VerletUpdates.hpp).
+  // Runs update(begin, end) over the owned nodes in chunks (VerletUpdates.hpp), as the kernel `name`.
   template <class Update>
-  void forEachNodeChunk(const Update& update) const {
+  void forEachNodeChunk(const char* name, const Update& update) const {
     const LO n = mesh_.numOwnedNodes();
     constexpr int kNodesPerChunk = 512;  // one call of the update (CpuClones.hpp) per chunk
     Kokkos::parallel_for(
-        "fracas::nodal_update", Kokkos::RangePolicy<ExecSpace>(0, (n + kNodesPerChunk - 1) / kNodesPerChunk),
+        name, Kokkos::RangePolicy<ExecSpace>(0, (n + kNodesPerChunk - 1) / kNodesPerChunk),
         KOKKOS_LAMBDA(const int chunk) {
           const int begin = chunk * kNodesPerChunk, end = begin + kNodesPerChunk;
           update(begin, end < n ? end : n);
@@ -93,14 +93,14 @@ class ExplicitIntegrator {
   const Discretization& mesh_;
   std::vector<std::unique_ptr<Module>> modules_;
   bool needOverlapVelocity_ = false;
-  bool overlapIsOwned_ = false;  // no ghosts anywhere: uOverlap_ is u_
   bool hasDashpots_ = false;
   bool forcesCleared_ = false;  // f_ is all zero (the last velocity update cleared it)
   bool multiRate_ = false;
   int substeps_ = 1;
   double dt_ = 0.0, time_ = 0.0;
   long step_ = 0;
-  Teuchos::RCP<MultiVector> u_, v_, a_, f_, uOverlap_, vOverlap_;
+  Teuchos::RCP<MultiVector> u_, v_, a_, f_;
+  Teuchos::RCP<MultiVector> uOverlap_, vOverlap_;  // u_ and v_ themselves where no rank has ghosts
   Kokkos::View<double*, MemSpace> mass_;
   Kokkos::View<double* [3], MemSpace> dashpots_;
   Kokkos::View<unsigned char*, MemSpace> fastNodes_;  // multi-rate stepping: 1 for a fast owned node, else 0

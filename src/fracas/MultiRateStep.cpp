@@ -32,6 +32,8 @@ void ExplicitIntegrator::splitRates() {
                        ": its forces answer the sum of all the others at one time step; use the fault's Method "
                        "penalty, or put it inside a Scene->Damage Zone (whose interfaces it then is), or Substeps = 1");
   multiRate_ = true;
+  // The slow elements read the velocity of the last short step's drift after the fast update moved v.
+  if (vOverlap_ == v_) vOverlap_ = Teuchos::rcp(new MultiVector(mesh_.overlapNodeMap(), 2));
 
   // Spring nodes: a non-zero row of the spring stiffness. Fast elements: those with a spring node. Fast nodes:
   // those of a fast element. Each flag is the owner's, ghosts included, so every rank sorts alike.
@@ -93,7 +95,7 @@ void ExplicitIntegrator::setSubsteps(int m) {
 
 void ExplicitIntegrator::addRateForces(StepRate rate, const StepState& state) {
   const NodalView f = nodal(*f_);
-  forEachNodeChunk(ClearForces(f));
+  forEachNodeChunk("fracas::clear_forces", ClearForces(f));
   forcesCleared_ = false;
   // In module order, as in the single-rate step, so that a node's sum rounds alike. Slow modules (loads) act on
   // nodes of both rates, so they add their forces in both passes; each pass keeps its own nodes' sums.
@@ -109,8 +111,8 @@ void ExplicitIntegrator::addRateForces(StepRate rate, const StepState& state) {
 void ExplicitIntegrator::updateRateVelocity(StepRate rate, double halfStep) {
   const NodalView v = nodal(*v_), a = nodal(*a_);
   const unsigned char which = rate == StepRate::Fast ? kFast : kSlow;
-  forEachNodeChunk(
-      VelocityUpdate(v, a, nodal(*f_), mass_, dashpots_, hasDashpots_, halfStep, fastNodes_.data(), which));
+  forEachNodeChunk("fracas::velocity_update", VelocityUpdate(v, a, nodal(*f_), mass_, dashpots_, hasDashpots_,
+                                                            halfStep, fastNodes_.data(), which));
   for (const auto& m : modules_) m->constrain(v, a);
 }
 
@@ -128,9 +130,9 @@ void ExplicitIntegrator::multiRateStep() {
   const double dt = dt_, h = dt_ / substeps_, start = time_;
   const unsigned char* rate = fastNodes_.data();
   // Slow nodes: their first half kick, after which they move at v + dt/2 a through the short steps.
-  forEachNodeChunk(Kick(nodal(*v_), nodal(*a_), 0.5 * dt, rate, kSlow));
+  forEachNodeChunk("fracas::kick", Kick(nodal(*v_), nodal(*a_), 0.5 * dt, rate, kSlow));
   for (int k = 0; k < substeps_; ++k) {
-    forEachNodeChunk(Drift(nodal(*u_), nodal(*v_), nodal(*a_), h, rate));
+    forEachNodeChunk("fracas::drift", Drift(nodal(*u_), nodal(*v_), nodal(*a_), h, rate));
     refreshOverlap();
     StepState state = currentState();
     state.time = start + k * h;

@@ -19,6 +19,15 @@ uint32_t spread(uint32_t x) {
   return x;
 }
 
+// The variance of the points' coordinate c.
+double spreadAlong(const std::vector<std::array<double, 2>>& points, int c) {
+  double mean = 0.0, square = 0.0;
+  for (const auto& p : points) mean += p[c];
+  mean /= static_cast<double>(points.size());
+  for (const auto& p : points) square += (p[c] - mean) * (p[c] - mean);
+  return square / static_cast<double>(points.size());
+}
+
 }  // namespace
 
 void orderElementsAlongCurve(MeshData& mesh) {
@@ -32,6 +41,12 @@ void orderElementsAlongCurve(MeshData& mesh) {
       low[c] = std::min(low[c], p[c]);
       high[c] = std::max(high[c], p[c]);
     }
+  // The axis along which the elements spread most (the larger variance of their centroids; x on a tie) takes the
+  // curve's top bit, so that its first cut crosses that axis, as recursive bisection cuts: a contiguous share of
+  // the order (a thread's elements, interfaces and nodes) is then compact, with a short seam to the next share.
+  // A fault along x with its refined zone is thus cut once across, not along its whole length, where every fault
+  // interface and its nodes would fall to two threads, which pay for each cache line they both touch.
+  const int top = spreadAlong(centre, 0) >= spreadAlong(centre, 1) ? 0 : 1;
   std::vector<uint32_t> key(n);
   for (size_t t = 0; t < n; ++t) {
     uint32_t cell[2];
@@ -39,7 +54,7 @@ void orderElementsAlongCurve(MeshData& mesh) {
       const double span = high[c] > low[c] ? high[c] - low[c] : 1.0;
       cell[c] = static_cast<uint32_t>(std::min(65535.0, (centre[t][c] - low[c]) / span * 65536.0));
     }
-    key[t] = spread(cell[0]) | (spread(cell[1]) << 1);
+    key[t] = spread(cell[1 - top]) | (spread(cell[top]) << 1);
   }
   std::vector<size_t> order(n);
   std::iota(order.begin(), order.end(), size_t{0});

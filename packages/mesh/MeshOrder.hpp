@@ -1,8 +1,9 @@
 #pragma once
 // The order of elements and nodes in memory. Kernels read the nodes of an element or an interface; when those
 // lie far apart in memory, every read waits on the cache. Two orders keep them close:
-//  - elements along a space-filling curve (Morton order of their centroids), so that neighbours in the mesh are
-//    neighbours in memory, and so are the interfaces between them (ordered by element pair);
+//  - elements along a space-filling curve (Morton order of their centroids, first cut across the axis along which
+//    they spread most), so that neighbours in the mesh are neighbours in memory, and so are the interfaces between
+//    them (ordered by element pair);
 //  - nodes by first use in element order (the damage zone appends its node copies at the end of the node list,
 //    far from the elements that use them).
 #include "fracas/MeshData.hpp"

@@ -95,5 +95,30 @@ TEST(ElementOrder, TheSameTrianglesEachNextToItsNeighbours) {
   EXPECT_LT(stride(mesh), 2.0);
 }
 
+// The share of the first half of the order whose centroids lie beyond the middle of axis c.
+double firstHalfBeyondMiddle(const MeshData& m, int c) {
+  double low = 1e300, high = -1e300;
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    low = std::min(low, centroid(m, t)[c]);
+    high = std::max(high, centroid(m, t)[c]);
+  }
+  const size_t half = m.triangles.size() / 2;
+  size_t beyond = 0;
+  for (size_t t = 0; t < half; ++t) beyond += centroid(m, t)[c] > 0.5 * (low + high);
+  return static_cast<double>(beyond) / static_cast<double>(half);
+}
+
+// The curve's first cut crosses the axis along which the elements spread: a thread's half of the order is the
+// compact half, on one side of the short cut, whichever way the domain lies.
+TEST(ElementOrder, TheFirstCutCrossesTheLongerAxis) {
+  auto wide = rectangleList("generate", 10000.0, 4000.0, 200.0);
+  auto tall = rectangleList("generate", 4000.0, 10000.0, 200.0);
+  const MeshData across = buildMesh(wide, ""), up = buildMesh(tall, "");
+  EXPECT_LT(firstHalfBeyondMiddle(across, 0), 0.02);
+  EXPECT_GT(firstHalfBeyondMiddle(across, 1), 0.3) << "the first half of a wide domain spans its height";
+  EXPECT_LT(firstHalfBeyondMiddle(up, 1), 0.02);
+  EXPECT_GT(firstHalfBeyondMiddle(up, 0), 0.3) << "the first half of a tall domain spans its width";
+}
+
 }  // namespace
 }  // namespace fracas::test

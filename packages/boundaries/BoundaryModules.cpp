@@ -1,5 +1,6 @@
 #include "fracas/boundaries/BoundaryModules.hpp"
 
+#include "fracas/SmallLoops.hpp"
 #include "fracas/ViewHelpers.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
@@ -85,8 +86,8 @@ void DeadLoadModule::initialize(NodalView displacementOwned, NodalView) {
 void DeadLoadModule::addForces(const StepState&, NodalView forceOwned) {
   const auto nodes = nodes_;
   const auto f = forces_;
-  Kokkos::parallel_for(
-      "fracas::dead_loads", Kokkos::RangePolicy<ExecSpace>(0, nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
+  forEachItem(
+      "fracas::dead_loads", static_cast<int>(nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
         forceOwned(nodes(k), 0) += f(k, 0);
         forceOwned(nodes(k), 1) += f(k, 1);
       });
@@ -154,8 +155,8 @@ void RampedLoadModule::addForces(const StepState& state, NodalView forceOwned) {
   const double r = ramp(state.time + state.dt);
   const auto nodes = nodes_;
   const auto f = forces_;
-  Kokkos::parallel_for(
-      "fracas::ramped_loads", Kokkos::RangePolicy<ExecSpace>(0, nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
+  forEachItem(
+      "fracas::ramped_loads", static_cast<int>(nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
         forceOwned(nodes(k), 0) += r * f(k, 0);
         forceOwned(nodes(k), 1) += r * f(k, 1);
       });
@@ -168,8 +169,8 @@ void RampedLoadModule::accumulate(const StepState& state) {
   const auto previous = previous_;
   const auto u = state.displacementOwned;
   const auto work = work_;
-  Kokkos::parallel_for(
-      "fracas::ramped_load_work", Kokkos::RangePolicy<ExecSpace>(0, nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
+  forEachItem(
+      "fracas::ramped_load_work", static_cast<int>(nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
         for (int d = 0; d < 2; ++d) {
           work(k) += mean * f(k, d) * (u(nodes(k), d) - previous(k, d));
           previous(k, d) = u(nodes(k), d);
@@ -226,8 +227,8 @@ void AbsorbingModule::accumulate(const StepState& state) {
   const auto absorbed = absorbed_;
   const auto v = state.velocityOwned;
   const double dt = state.dt;
-  Kokkos::parallel_for(
-      "fracas::absorbed_energy", Kokkos::RangePolicy<ExecSpace>(0, nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
+  forEachItem(
+      "fracas::absorbed_energy", static_cast<int>(nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
         const double vx = v(nodes(k), 0), vy = v(nodes(k), 1);
         absorbed(k) += dt * (c(k, 0) * vx * vx + c(k, 1) * vy * vy + 2.0 * c(k, 2) * vx * vy);
       });

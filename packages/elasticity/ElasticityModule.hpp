@@ -39,7 +39,7 @@ class ElasticityModule : public Module {
   MemoryUse memoryUse() const override {
     return {viewBytes(geometry_.gradN, geometry_.area, cornerForces_, viscousPower_, viscousDissipation_,
                       massDampingDissipation_, mass_, direct_.target, direct_.shared.offsets,
-                      direct_.shared.slots, direct_.blockFirstNode, direct_.blockFirstTarget),
+                      direct_.shared.slots, direct_.shared.rows, direct_.blockFirstNode, direct_.blockFirstTarget),
             geometry_.area.extent(0), "element"};
   }
   void addNodalDamping(Kokkos::View<double* [3], MemSpace> damping) const override;

@@ -82,7 +82,7 @@ class InterfaceSet {
   MemoryUse memoryUse() const {
     return {viewBytes(nodes_, law_, ownedA_, length_, offsetN_, offsetT_, frictionPenalty_, constants_, staticFriction_,
                       handover_, endState_, endRecord_, interfaceState_, initialEnergy_, slotForce_, gather_.offsets,
-                      gather_.slots),
+                      gather_.slots, gather_.rows),
             numLocal(), "interface"};
   }
 

@@ -1,5 +1,7 @@
 #include "fracas/Discretization.hpp"
 
+#include "fracas/SlotGather.hpp"
+
 #include <Tpetra_Import.hpp>
 #include <Tpetra_MultiVector.hpp>
 
@@ -47,6 +49,7 @@ GatherLists gatherListsFromSlots(const std::vector<std::vector<LO>>& perNode) {
   GatherLists lists;
   lists.offsets = viewFromVector<Kokkos::View<LO*, MemSpace>>("gather offsets", offsets);
   lists.slots = viewFromVector<Kokkos::View<LO*, MemSpace>>("gather slots", slots);
+  lists.rows = rowsWithSlots(lists.offsets);
   return lists;
 }
 

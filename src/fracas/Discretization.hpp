@@ -37,6 +37,7 @@ struct LocalEdge {
 struct GatherLists {
   Kokkos::View<LO*, MemSpace> offsets;
   Kokkos::View<LO*, MemSpace> slots;
+  Kokkos::View<LO*, MemSpace> rows;  // the owned nodes with at least one slot, ascending: those a gather visits
 };
 
 // Entities a module owns beyond nodes and elements (interfaces, say), each owned by one rank: what gathering their
@@ -70,7 +71,7 @@ class Discretization {
   // and corner gather).
   size_t memoryBytes() const {
     return viewBytes(coords_, elementNodes_, elementGlobalIds_, ownedElements_, cornerGather_.offsets,
-                     cornerGather_.slots);
+                     cornerGather_.slots, cornerGather_.rows);
   }
   // Reference coordinates of the overlap nodes.
   Kokkos::View<const double* [2], MemSpace> coordinates() const { return coords_; }

@@ -11,7 +11,8 @@ namespace fracas {
 template <class ForceView>
 void gatherSlots(const GatherLists& lists, const Kokkos::View<double* [2], MemSpace>& contributions,
                  const ForceView& force) {
-  gatherSlotsOn<ExecSpace>(lists.offsets, lists.slots, contributions, force);
+  gatherSlotsOn<ExecSpace>(lists.offsets, lists.slots, lists.rows.data(), static_cast<int>(lists.rows.extent(0)),
+                           contributions, force);
 }
 
 }  // namespace fracas

@@ -10,15 +10,17 @@
 
 namespace fracas {
 
-// Nodes begin to end - 1 over raw arrays (contribution c's component d at contribution[c sc + d sd], node i's
-// force at force[i fi + d fd]). A plain function, not inlined, so that both backends run the same loop: the same
-// loop written in the parallel_for's lambda ran 30 % slower inside OpenMP's outlined region.
-__attribute__((noinline)) inline void gatherSlotRange(int begin, int end, const int* __restrict offsets,
-                                                      const int* __restrict slots,
+// Rows begin to end - 1 over raw arrays (contribution c's component d at contribution[c sc + d sd], node i's
+// force at force[i fi + d fd]); row r is node rows[r], or node r where rows is null. A plain function, not
+// inlined, so that both backends run the same loop: the same loop written in the parallel_for's lambda ran 30 %
+// slower inside OpenMP's outlined region.
+__attribute__((noinline)) inline void gatherSlotRange(int begin, int end, const int* __restrict rows,
+                                                      const int* __restrict offsets, const int* __restrict slots,
                                                       const double* __restrict contribution, std::ptrdiff_t sc,
                                                       std::ptrdiff_t sd, double* __restrict force, std::ptrdiff_t fi,
                                                       std::ptrdiff_t fd) {
-  for (int i = begin; i < end; ++i) {
+  for (int r = begin; r < end; ++r) {
+    const int i = rows ? rows[r] : r;
     const int first = offsets[i], last = offsets[i + 1];
     if (first == last) continue;
     double fx = 0.0, fy = 0.0;
@@ -32,13 +34,31 @@ __attribute__((noinline)) inline void gatherSlotRange(int begin, int end, const 
   }
 }
 
+// The nodes with at least one slot, ascending: all that a gather needs to visit. A module's slots often reach a
+// small part of the nodes (a fault's, the shared corners'), and the others would cost a pass over their offsets.
+template <class Offsets>
+Kokkos::View<int*, typename Offsets::memory_space> rowsWithSlots(const Offsets& offsets) {
+  const int numNodes = offsets.extent(0) > 0 ? static_cast<int>(offsets.extent(0)) - 1 : 0;
+  const auto o = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), offsets);
+  int count = 0;
+  for (int i = 0; i < numNodes; ++i) count += o(i) != o(i + 1);
+  Kokkos::View<int*, typename Offsets::memory_space> rows("gather rows", count);
+  const auto h = Kokkos::create_mirror_view(rows);
+  count = 0;
+  for (int i = 0; i < numNodes; ++i)
+    if (o(i) != o(i + 1)) h(count++) = i;
+  Kokkos::deep_copy(rows, h);
+  return rows;
+}
+
+// Sums the slots of the nodes listed in `rows` (rowsWithSlots), or of every node where `rows` is null.
 template <class ExecSpace, class Offsets, class Slots, class Contributions, class Force>
-void gatherSlotsOn(const Offsets& offsets, const Slots& slots, const Contributions& contributions, const Force& force) {
+void gatherSlotsOn(const Offsets& offsets, const Slots& slots, const int* rows, int numRows,
+                   const Contributions& contributions, const Force& force) {
   static_assert(Kokkos::SpaceAccessibility<ExecSpace, Kokkos::HostSpace>::accessible,
                 "gatherSlotsOn runs on host execution spaces");
-  const int numNodes = static_cast<int>(offsets.extent(0)) - 1;
-  if (numNodes <= 0) return;
-  constexpr int kNodesPerChunk = 512;
+  if (numRows <= 0) return;
+  constexpr int kRowsPerChunk = 512;
   const int* o = offsets.data();
   const int* s = slots.data();
   const double* c = contributions.data();
@@ -46,11 +66,18 @@ void gatherSlotsOn(const Offsets& offsets, const Slots& slots, const Contributio
   const std::ptrdiff_t sc = contributions.stride(0), sd = contributions.stride(1);
   const std::ptrdiff_t fi = force.stride(0), fd = force.stride(1);
   Kokkos::parallel_for(
-      "fracas::gather_slots", Kokkos::RangePolicy<ExecSpace>(0, (numNodes + kNodesPerChunk - 1) / kNodesPerChunk),
+      "fracas::gather_slots", Kokkos::RangePolicy<ExecSpace>(0, (numRows + kRowsPerChunk - 1) / kRowsPerChunk),
       KOKKOS_LAMBDA(const int chunk) {
-        const int begin = chunk * kNodesPerChunk, end = begin + kNodesPerChunk;
-        gatherSlotRange(begin, end < numNodes ? end : numNodes, o, s, c, sc, sd, f, fi, fd);
+        const int begin = chunk * kRowsPerChunk, end = begin + kRowsPerChunk;
+        gatherSlotRange(begin, end < numRows ? end : numRows, rows, o, s, c, sc, sd, f, fi, fd);
       });
+}
+
+// Every node's slots.
+template <class ExecSpace, class Offsets, class Slots, class Contributions, class Force>
+void gatherSlotsOn(const Offsets& offsets, const Slots& slots, const Contributions& contributions, const Force& force) {
+  const int numNodes = static_cast<int>(offsets.extent(0)) - 1;
+  gatherSlotsOn<ExecSpace>(offsets, slots, nullptr, numNodes, contributions, force);
 }
 
 }  // namespace fracas

@@ -1,5 +1,6 @@
 #include "fracas/elasticity/ElasticityModule.hpp"
 
+#include "fracas/CpuClones.hpp"
 #include "fracas/elasticity/CstBlockKernel.hpp"
 #include "fracas/elasticity/ElementFrequency.hpp"
 #include "fracas/Errors.hpp"
@@ -12,6 +13,16 @@
 #include <sstream>
 
 namespace fracas::elasticity {
+
+namespace {
+
+// sum[k] += dt rate[k] for k = begin .. end - 1, over plain arrays, so that it vectorises (CpuClones.hpp).
+FRACAS_CPU_CLONES void accumulateRun(int begin, int end, double dt, double* __restrict sum,
+                                     const double* __restrict rate) {
+  for (int k = begin; k < end; ++k) sum[k] += dt * rate[k];
+}
+
+}  // namespace
 
 Teuchos::ParameterList elasticityValidParameters() {
   Teuchos::ParameterList valid("Elasticity");
@@ -102,6 +113,10 @@ void ElasticityModule::setup(const SetupContext& context) {
   if (damping_.stiffnessProportional > 0.0) {
     viscousPower_ = Kokkos::View<double*, MemSpace>("viscous power", ne);
     viscousDissipation_ = Kokkos::View<double*, MemSpace>("viscous dissipation", owned.extent(0));
+    const auto ownedHost = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), owned);
+    ownedAreLocal_ = static_cast<LO>(ownedHost.extent(0)) == ne;
+    for (size_t k = 0; ownedAreLocal_ && k < ownedHost.extent(0); ++k)
+      ownedAreLocal_ = ownedHost(k) == static_cast<LO>(k);
     registry.add(checkpointedField("stiffness damping dissipation", Location::Element, "J/m", viscousDissipation_));
   }
   if (damping_.massProportional > 0.0) {
@@ -211,6 +226,19 @@ void ElasticityModule::accumulateViscous(double dt, const Kokkos::View<int*, Mem
   const auto owned = mesh_->ownedElements();
   const auto power = viscousPower_;
   const auto dissipation = viscousDissipation_;
+  if (!positions && ownedAreLocal_) {  // one rank: element k is owned element k, so both arrays run in step
+    constexpr int kChunk = 512;  // elements per call of accumulateRun
+    const int n = static_cast<int>(owned.extent(0));
+    double* sum = dissipation.data();
+    const double* rate = power.data();
+    Kokkos::parallel_for(
+        "fracas::accumulate_viscous", Kokkos::RangePolicy<ExecSpace>(0, (n + kChunk - 1) / kChunk),
+        KOKKOS_LAMBDA(const int chunk) {
+          const int begin = chunk * kChunk, end = begin + kChunk;
+          accumulateRun(begin, end < n ? end : n, dt, sum, rate);
+        });
+    return;
+  }
   if (!positions) {
     Kokkos::parallel_for(
         "fracas::accumulate_viscous", Kokkos::RangePolicy<ExecSpace>(0, owned.extent(0)),

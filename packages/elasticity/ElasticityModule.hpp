@@ -81,6 +81,7 @@ class ElasticityModule : public Module {
   Kokkos::View<double*, MemSpace> viscousPower_;        // per local element, stiffness damping only
   Kokkos::View<double*, MemSpace> elementDamping_;      // per local element beta, with a damping layer only
   Kokkos::View<double*, MemSpace> viscousDissipation_;  // per owned element, accumulated
+  bool ownedAreLocal_ = false;  // the owned elements are the local ones, in order (one rank): k is e
   Kokkos::View<double*, MemSpace> massDampingDissipation_;  // per owned node, accumulated
   Kokkos::View<double*, MemSpace> mass_;                // per owned node (for mass damping)
   ConstNodalView displacement_;                         // the integrator's overlap displacement

@@ -2,6 +2,7 @@
 
 #include "fracas/Errors.hpp"
 #include "fracas/VerletUpdates.hpp"
+#include "fracas/ViewHelpers.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_MultiVector.hpp>
@@ -79,6 +80,7 @@ ExplicitIntegrator::ExplicitIntegrator(const Discretization& mesh, std::vector<s
   double anyDashpotGlobal = 0.0;
   Teuchos::reduceAll(*mesh.comm(), Teuchos::REDUCE_MAX, 1, &anyDashpot, &anyDashpotGlobal);
   hasDashpots_ = anyDashpotGlobal > 0.0;
+  if (hasDashpots_) listDampedNodes();
 
   double minMass = std::numeric_limits<double>::infinity();
   const auto mass = mass_;
@@ -86,6 +88,24 @@ ExplicitIntegrator::ExplicitIntegrator(const Discretization& mesh, std::vector<s
       "fracas::min_mass", Kokkos::RangePolicy<ExecSpace>(0, n),
       KOKKOS_LAMBDA(const int i, double& m) { m = mass(i) < m ? mass(i) : m; }, Kokkos::Min<double>(minMass));
   if (n > 0 && !(minMass > 0.0)) throw InputError("a mesh node carries no mass (is it used by no element?)");
+}
+
+void ExplicitIntegrator::listDampedNodes() {
+  const auto c = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dashpots_);
+  // A dashpot of -0 must take the general formula too: only +0 gives the bits of the zeros written in.
+  auto plusZero = [](double x) { return x == 0.0 && !std::signbit(x); };
+  std::vector<int> nodes;
+  std::vector<double> values;
+  for (size_t i = 0; i < c.extent(0); ++i)
+    if (!plusZero(c(i, 0)) || !plusZero(c(i, 1)) || !plusZero(c(i, 2))) {
+      nodes.push_back(static_cast<int>(i));
+      for (int j = 0; j < 3; ++j) values.push_back(c(i, j));
+    }
+  if (nodes.size() * 8 > c.extent(0)) return;  // not few: every node reads its own
+  dampedNodes_ =
+      hostFilled<Kokkos::View<int*, MemSpace>>("damped nodes", nodes.size(), [&](size_t k) { return nodes[k]; });
+  dampedDashpots_ = hostFilled<Kokkos::View<double*, MemSpace>>("damped nodes' dashpots", values.size(),
+                                                               [&](size_t k) { return values[k]; });
 }
 
 TimeStepLimit ExplicitIntegrator::stableTimeStep() const {
@@ -151,8 +171,10 @@ void ExplicitIntegrator::computeAccelerations(const StepState& state) {
   for (const auto& m : modules_)
     if (m->hasCouplingForces()) m->addCouplingForces(state, f, mass_, dashpots_);
   const NodalView v = nodal(*v_), a = nodal(*a_);
-  forEachNodeChunk("fracas::velocity_update",
-                   VelocityUpdate(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_));
+  VelocityUpdate update(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_);
+  if (dampedNodes_.extent(0) > 0)
+    update.damped = {dampedNodes_.data(), dampedDashpots_.data(), static_cast<int>(dampedNodes_.extent(0))};
+  forEachNodeChunk("fracas::velocity_update", update);
   forcesCleared_ = true;  // the full update leaves f at zero (nothing reads it after the update)
   for (const auto& m : modules_) m->constrain(v, a);
 }
@@ -173,7 +195,7 @@ void ExplicitIntegrator::initialize() {
 void ExplicitIntegrator::restored() { refreshOverlap(); }
 
 size_t ExplicitIntegrator::nodalStateBytes() const {
-  size_t bytes = viewBytes(mass_, dashpots_, fastNodes_);
+  size_t bytes = viewBytes(mass_, dashpots_, dampedNodes_, dampedDashpots_, fastNodes_);
   for (const auto& vector : {u_, v_, a_, f_, uOverlap_ == u_ ? Teuchos::null : uOverlap_,
                               vOverlap_ == v_ ? Teuchos::null : vOverlap_})
     if (!vector.is_null()) bytes += vector->getLocalLength() * vector->getNumVectors() * sizeof(double);

@@ -76,6 +76,7 @@ class ExplicitIntegrator {
   void updateRateVelocity(StepRate rate, double halfStep);
   void accumulateRate(StepRate rate, const StepState& end);
   void refreshOverlap();
+  void listDampedNodes();
   // Runs update(begin, end) over the owned nodes in chunks (VerletUpdates.hpp), as the kernel `name`.
   template <class Update>
   void forEachNodeChunk(const char* name, const Update& update) const {
@@ -103,6 +104,9 @@ class ExplicitIntegrator {
   Teuchos::RCP<MultiVector> uOverlap_, vOverlap_;  // u_ and v_ themselves where no rank has ghosts
   Kokkos::View<double*, MemSpace> mass_;
   Kokkos::View<double* [3], MemSpace> dashpots_;
+  // Where few nodes carry dashpots: those nodes and their dashpots (VerletUpdates.hpp's DampedNodes); else empty.
+  Kokkos::View<int*, MemSpace> dampedNodes_;
+  Kokkos::View<double*, MemSpace> dampedDashpots_;
   Kokkos::View<unsigned char*, MemSpace> fastNodes_;  // multi-rate stepping: 1 for a fast owned node, else 0
 };
 

@@ -2,6 +2,7 @@
 
 #include "fracas/CpuClones.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace fracas {
@@ -61,6 +62,19 @@ FRACAS_CPU_CLONES void dampedUpdate(int begin, int end, double h, double* __rest
                                     const double* __restrict c) {
   for (int i = begin; i < end; ++i) {
     dampedNode(mass[i], c + 3 * i, h, vx[i], vy[i], fx[i], fy[i], vx[i], vy[i], ax[i], ay[i]);
+    fx[i] = 0.0;
+    fy[i] = 0.0;
+  }
+}
+
+// The damped update where no node of the range has a dashpot: the formula with zeros for C (IEEE arithmetic does
+// not drop a product with zero, so the bits are those of the general loop), without loading C.
+FRACAS_CPU_CLONES void zeroDashpotUpdate(int begin, int end, double h, double* __restrict vx, double* __restrict vy,
+                                         double* __restrict ax, double* __restrict ay, double* __restrict fx,
+                                         double* __restrict fy, const double* __restrict mass) {
+  constexpr double none[3] = {0.0, 0.0, 0.0};
+  for (int i = begin; i < end; ++i) {
+    dampedNode(mass[i], none, h, vx[i], vy[i], fx[i], fy[i], vx[i], vy[i], ax[i], ay[i]);
     fx[i] = 0.0;
     fy[i] = 0.0;
   }
@@ -127,11 +141,42 @@ void ClearForces::operator()(int begin, int end) const {
 
 void Kick::operator()(int begin, int end) const { partialKick(begin, end, h, vx, vy, ax, ay, rate, which); }
 
+// The listed nodes of the range first, from v and f as they are, into a buffer; then every node with zero
+// dashpots (which leaves f at zero); then the listed nodes' results over those. A range with more listed nodes
+// than the buffer holds takes the general loop.
+void VelocityUpdate::sparselyDampedUpdate(int begin, int end) const {
+  constexpr int kBuffer = 64;
+  const int* first = std::lower_bound(damped.nodes, damped.nodes + damped.count, begin);
+  const int* last = std::lower_bound(first, damped.nodes + damped.count, end);
+  const int listed = static_cast<int>(last - first);
+  if (listed > kBuffer) {
+    dampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, dashpots);
+    return;
+  }
+  double result[kBuffer][4];
+  const double* c = damped.dashpots + 3 * (first - damped.nodes);
+  for (int j = 0; j < listed; ++j) {
+    const int i = first[j];
+    dampedNode(mass[i], c + 3 * j, h, vx[i], vy[i], fx[i], fy[i], result[j][0], result[j][1], result[j][2],
+               result[j][3]);
+  }
+  zeroDashpotUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass);
+  for (int j = 0; j < listed; ++j) {
+    const int i = first[j];
+    vx[i] = result[j][0];
+    vy[i] = result[j][1];
+    ax[i] = result[j][2];
+    ay[i] = result[j][3];
+  }
+}
+
 void VelocityUpdate::operator()(int begin, int end) const {
   if (rate && dashpots)
     partialDampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, dashpots, rate, which);
   else if (rate)
     partialUndampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, rate, which);
+  else if (dashpots && damped.nodes)
+    sparselyDampedUpdate(begin, end);
   else if (dashpots)
     dampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, dashpots);
   else

@@ -52,6 +52,14 @@ struct Kick {
 // a = (f - C v_new) / m; without, a = f / m and v += h a. Without `rate`, every node, and f is left at zero (the
 // next step's sums start from it, with no clearing pass of their own); with `rate`, only the nodes with
 // rate[i] == which, and f as it was (multi-rate stepping clears its own).
+// Where few nodes carry dashpots (absorbing boundaries), `damped` lists them: the other nodes then take the
+// damped formula with zero dashpots written in (the same operations, so the same bits) and skip reading theirs.
+struct DampedNodes {
+  const int* nodes = nullptr;      // ascending
+  const double* dashpots = nullptr;  // (cxx, cyy, cxy) of each listed node
+  int count = 0;
+};
+
 struct VelocityUpdate {
   double *vx, *vy, *ax, *ay;
   double *fx, *fy;
@@ -60,6 +68,7 @@ struct VelocityUpdate {
   double h;
   const unsigned char* rate;
   unsigned char which;
+  DampedNodes damped;  // full updates only: where set, the nodes with dashpots (dashpots stays the fallback)
 
   VelocityUpdate(NodalView v, NodalView a, NodalView f, Kokkos::View<const double*, MemSpace> m,
                  Kokkos::View<const double* [3], MemSpace> c, bool damped, double halfStep,
@@ -70,6 +79,9 @@ struct VelocityUpdate {
 
   // Nodes begin to end - 1.
   void operator()(int begin, int end) const;
+
+ private:
+  void sparselyDampedUpdate(int begin, int end) const;
 };
 
 }  // namespace fracas

@@ -8,3 +8,5 @@ fracas_add_test(NAME test_time_step_choice SOURCES test_time_step_choice.cpp ${P
                 LABELS unit)
 fracas_add_test(NAME test_slot_gather SOURCES test_slot_gather.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
                 LABELS unit)
+fracas_add_test(NAME test_verlet_updates SOURCES test_verlet_updates.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+                LABELS unit)

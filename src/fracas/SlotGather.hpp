@@ -58,7 +58,7 @@ void gatherSlotsOn(const Offsets& offsets, const Slots& slots, const int* rows, 
   static_assert(Kokkos::SpaceAccessibility<ExecSpace, Kokkos::HostSpace>::accessible,
                 "gatherSlotsOn runs on host execution spaces");
   if (numRows <= 0) return;
-  constexpr int kRowsPerChunk = 512;
+  constexpr int kRowsPerChunk = 128;  // small enough that a gather of a few thousand rows splits evenly
   const int* o = offsets.data();
   const int* s = slots.data();
   const double* c = contributions.data();

@@ -1,6 +1,6 @@
 // The deterministic gather (SlotGather.hpp) against the sum it documents, written out here: node i adds
 // contributions(slots(k)) for k = offsets(i) .. offsets(i + 1) - 1 in that order, starting from 0, to its force.
-// Every force must match to the bit, for node counts around the gather's chunk of 512 nodes (none, one, a partial
+// Every force must match to the bit, for node counts around the gather's chunk of 128 rows (none, one, a partial
 // chunk, exactly one, one more), random list lengths and a non-zero starting force, on the column-major nodal
 // layout the integrator uses and on a row-major one. A node with an empty list starts at -0 and must keep it: the
 // gather does not touch it (adding +0 would make it +0). The gather that visits only the rows with slots
@@ -68,7 +68,7 @@ int gatherDifferences(int nodes, unsigned seed, bool listedRows) {
 TEST(SlotGather, SumsEachNodesSlotsInListOrder) {
   using ColumnMajor = Kokkos::View<double**, Kokkos::LayoutLeft, Kokkos::HostSpace>;
   using RowMajor = Kokkos::View<double**, Kokkos::LayoutRight, Kokkos::HostSpace>;
-  for (const int nodes : {0, 1, 300, 512, 513, 3000})
+  for (const int nodes : {0, 1, 100, 128, 129, 300, 512, 513, 3000})
     for (const bool listed : {false, true}) {
       const char* rows = listed ? " nodes, only the rows with slots, " : " nodes, every row, ";
       EXPECT_EQ(gatherDifferences<ColumnMajor>(nodes, 11 + nodes, listed), 0) << nodes << rows << "column-major";

@@ -32,7 +32,9 @@ struct SetupContext {
 // What a module sees during a step. Overlap views cover owned nodes (first rows) and ghosts.
 struct StepState {
   ConstNodalView displacementOverlap;
-  ConstNodalView velocityOverlap;  // filled only when some module needsOverlapVelocity()
+  // Filled only when some module needsOverlapVelocity(); the half-step velocity, to be read in addForces only (on
+  // one rank it is velocityOwned itself, which later in the step holds the end-of-step velocity).
+  ConstNodalView velocityOverlap;
   ConstNodalView displacementOwned;
   ConstNodalView velocityOwned;    // in addForces: half-step velocity; in accumulate: end-of-step velocity
   double time = 0.0;

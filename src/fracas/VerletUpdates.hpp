@@ -48,18 +48,19 @@ struct Kick {
   void operator()(int begin, int end) const;
 };
 
-// The second half, after the forces: with nodal dashpots C, (m I + h C) v_new = m v + h f and
-// a = (f - C v_new) / m; without, a = f / m and v += h a. Without `rate`, every node, and f is left at zero (the
-// next step's sums start from it, with no clearing pass of their own); with `rate`, only the nodes with
-// rate[i] == which, and f as it was (multi-rate stepping clears its own).
-// Where few nodes carry dashpots (absorbing boundaries), `damped` lists them: the other nodes then take the
-// damped formula with zero dashpots written in (the same operations, so the same bits) and skip reading theirs.
+// The few nodes that carry dashpots (absorbing boundaries), for VelocityUpdate::damped.
 struct DampedNodes {
-  const int* nodes = nullptr;      // ascending
+  const int* nodes = nullptr;        // ascending
   const double* dashpots = nullptr;  // (cxx, cyy, cxy) of each listed node
   int count = 0;
 };
 
+// The second half, after the forces: with nodal dashpots C, (m I + h C) v_new = m v + h f and
+// a = (f - C v_new) / m; without, a = f / m and v += h a. Without `rate`, every node, and f is left at zero (the
+// next step's sums start from it, with no clearing pass of their own); with `rate`, only the nodes with
+// rate[i] == which, and f as it was (multi-rate stepping clears its own). Where `damped` lists the few nodes that
+// carry dashpots, the others take the damped formula with zero dashpots written in (the same operations, so the
+// same bits) and do not read theirs.
 struct VelocityUpdate {
   double *vx, *vy, *ax, *ay;
   double *fx, *fy;
@@ -68,14 +69,14 @@ struct VelocityUpdate {
   double h;
   const unsigned char* rate;
   unsigned char which;
-  DampedNodes damped;  // full updates only: where set, the nodes with dashpots (dashpots stays the fallback)
+  DampedNodes damped;  // full updates only; where set, `dashpots` is still read where a range holds many of them
 
   VelocityUpdate(NodalView v, NodalView a, NodalView f, Kokkos::View<const double*, MemSpace> m,
-                 Kokkos::View<const double* [3], MemSpace> c, bool damped, double halfStep,
+                 Kokkos::View<const double* [3], MemSpace> c, bool hasDashpots, double halfStep,
                  const unsigned char* rates = nullptr, unsigned char whichRate = 0)
       : vx(v.data()), vy(v.data() + v.stride(1)), ax(a.data()), ay(a.data() + a.stride(1)), fx(f.data()),
-        fy(f.data() + f.stride(1)), mass(m.data()), dashpots(damped ? c.data() : nullptr), h(halfStep), rate(rates),
-        which(whichRate) {}
+        fy(f.data() + f.stride(1)), mass(m.data()), dashpots(hasDashpots ? c.data() : nullptr), h(halfStep),
+        rate(rates), which(whichRate) {}
 
   // Nodes begin to end - 1.
   void operator()(int begin, int end) const;

@@ -95,6 +95,8 @@ struct BlockedCstForces {
         for (int c = 0; c < 2; ++c) force[a][c][j] = f[a][c];
     }
     for (int j = 0; j < N; ++j) k.viscousPower(e0 + j) = power[j];
+    if (k.dissipation.extent(0))
+      for (int j = 0; j < N; ++j) k.dissipation(e0 + j) += k.dissipationStep * power[j];
     const int t0 = k.blockFirstTarget.extent(0) ? k.blockFirstTarget(block) : -1;
     if (t0 >= 0) {  // every corner adds into its own node, and those are consecutive
       double *fx = &k.force(0, 0), *fy = &k.force(0, 1);

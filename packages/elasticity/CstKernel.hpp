@@ -146,6 +146,10 @@ struct CstForceKernel {
   // n0 + 3 j + a (a damage zone's elements, their nodes numbered by first use), else -1; the same for the
   // corners' direct targets. Empty: no block is taken as consecutive.
   Kokkos::View<const int*, MemSpace> blockFirstNode = {}, blockFirstTarget = {};
+  // Where set (one rank, single rate): each damped element also adds dissipationStep times its viscous power to
+  // dissipation(e), the sum the module would otherwise make in a pass of its own after the step.
+  Kokkos::View<double*, MemSpace> dissipation = {};
+  double dissipationStep = 0.0;
 
   KOKKOS_INLINE_FUNCTION void storeCorner(const int e, const int a, const double fx, const double fy) const {
     const int node = cornerTarget.extent(0) ? cornerTarget(3 * e + a) : -1;
@@ -170,7 +174,9 @@ struct CstForceKernel {
       double w[3][2], Fdot[2][2];
       cornerValues(n, v, w);
       cornerGradient(w, g, false, Fdot);
-      viscousPower(e) = addViscousStress(constants, s.F, Fdot, beta, area(e), S);
+      const double power = addViscousStress(constants, s.F, Fdot, beta, area(e), S);
+      viscousPower(e) = power;
+      if (dissipation.extent(0)) dissipation(e) += dissipationStep * power;
     }
     double f[3][2];
     elementCornerForces(s.F, S, g, area(e), f);

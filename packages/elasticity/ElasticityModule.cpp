@@ -1,6 +1,5 @@
 #include "fracas/elasticity/ElasticityModule.hpp"
 
-#include "fracas/CpuClones.hpp"
 #include "fracas/elasticity/CstBlockKernel.hpp"
 #include "fracas/elasticity/ElementFrequency.hpp"
 #include "fracas/Errors.hpp"
@@ -13,16 +12,6 @@
 #include <sstream>
 
 namespace fracas::elasticity {
-
-namespace {
-
-// sum[k] += dt rate[k] for k = begin .. end - 1, over plain arrays, so that it vectorises (CpuClones.hpp).
-FRACAS_CPU_CLONES void accumulateRun(int begin, int end, double dt, double* __restrict sum,
-                                     const double* __restrict rate) {
-  for (int k = begin; k < end; ++k) sum[k] += dt * rate[k];
-}
-
-}  // namespace
 
 Teuchos::ParameterList elasticityValidParameters() {
   Teuchos::ParameterList valid("Elasticity");
@@ -194,12 +183,16 @@ void ElasticityModule::addForces(const StepState& state, NodalView forceOwned) {
   forces.force = forceOwned;
   forces.blockFirstNode = direct_.blockFirstNode;
   forces.blockFirstTarget = direct_.blockFirstTarget;
+  if (ownedAreLocal_) {  // the dissipation summed by the kernel itself (accumulate then has nothing to add)
+    forces.dissipation = viscousDissipation_;
+    forces.dissipationStep = state.dt;
+  }
   computeElementForces(forces, mesh_->numLocalElements());
   gatherSlots(direct_.shared, cornerForces_, forceOwned);
 }
 
 void ElasticityModule::accumulate(const StepState& state) {
-  if (damping_.stiffnessProportional > 0.0) accumulateViscous(state.dt, nullptr);
+  if (damping_.stiffnessProportional > 0.0 && !ownedAreLocal_) accumulateViscous(state.dt, nullptr);
   if (damping_.massProportional > 0.0) accumulateMassDamping(state, nullptr);
 }
 
@@ -226,19 +219,6 @@ void ElasticityModule::accumulateViscous(double dt, const Kokkos::View<int*, Mem
   const auto owned = mesh_->ownedElements();
   const auto power = viscousPower_;
   const auto dissipation = viscousDissipation_;
-  if (!positions && ownedAreLocal_) {  // one rank: element k is owned element k, so both arrays run in step
-    constexpr int kChunk = 512;  // elements per call of accumulateRun
-    const int n = static_cast<int>(owned.extent(0));
-    double* sum = dissipation.data();
-    const double* rate = power.data();
-    Kokkos::parallel_for(
-        "fracas::accumulate_viscous", Kokkos::RangePolicy<ExecSpace>(0, (n + kChunk - 1) / kChunk),
-        KOKKOS_LAMBDA(const int chunk) {
-          const int begin = chunk * kChunk, end = begin + kChunk;
-          accumulateRun(begin, end < n ? end : n, dt, sum, rate);
-        });
-    return;
-  }
   if (!positions) {
     Kokkos::parallel_for(
         "fracas::accumulate_viscous", Kokkos::RangePolicy<ExecSpace>(0, owned.extent(0)),

@@ -81,7 +81,9 @@ class ElasticityModule : public Module {
   Kokkos::View<double*, MemSpace> viscousPower_;        // per local element, stiffness damping only
   Kokkos::View<double*, MemSpace> elementDamping_;      // per local element beta, with a damping layer only
   Kokkos::View<double*, MemSpace> viscousDissipation_;  // per owned element, accumulated
-  bool ownedAreLocal_ = false;  // the owned elements are the local ones, in order (one rank): k is e
+  // With stiffness damping: the owned elements are the local ones, in order (one rank: owned element k is element
+  // k), so the element kernel sums the dissipation itself.
+  bool ownedAreLocal_ = false;
   Kokkos::View<double*, MemSpace> massDampingDissipation_;  // per owned node, accumulated
   Kokkos::View<double*, MemSpace> mass_;                // per owned node (for mass damping)
   ConstNodalView displacement_;                         // the integrator's overlap displacement

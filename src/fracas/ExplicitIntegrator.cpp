@@ -95,17 +95,11 @@ void ExplicitIntegrator::listDampedNodes() {
   // A dashpot of -0 must take the general formula too: only +0 gives the bits of the zeros written in.
   auto plusZero = [](double x) { return x == 0.0 && !std::signbit(x); };
   std::vector<int> nodes;
-  std::vector<double> values;
   for (size_t i = 0; i < c.extent(0); ++i)
-    if (!plusZero(c(i, 0)) || !plusZero(c(i, 1)) || !plusZero(c(i, 2))) {
-      nodes.push_back(static_cast<int>(i));
-      for (int j = 0; j < 3; ++j) values.push_back(c(i, j));
-    }
+    if (!plusZero(c(i, 0)) || !plusZero(c(i, 1)) || !plusZero(c(i, 2))) nodes.push_back(static_cast<int>(i));
   if (nodes.size() * 8 > c.extent(0)) return;  // not few: every node reads its own
   dampedNodes_ =
       hostFilled<Kokkos::View<int*, MemSpace>>("damped nodes", nodes.size(), [&](size_t k) { return nodes[k]; });
-  dampedDashpots_ = hostFilled<Kokkos::View<double*, MemSpace>>("damped nodes' dashpots", values.size(),
-                                                               [&](size_t k) { return values[k]; });
 }
 
 TimeStepLimit ExplicitIntegrator::stableTimeStep() const {
@@ -172,8 +166,10 @@ void ExplicitIntegrator::computeAccelerations(const StepState& state) {
     if (m->hasCouplingForces()) m->addCouplingForces(state, f, mass_, dashpots_);
   const NodalView v = nodal(*v_), a = nodal(*a_);
   VelocityUpdate update(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_);
-  if (dampedNodes_.extent(0) > 0)
-    update.damped = {dampedNodes_.data(), dampedDashpots_.data(), static_cast<int>(dampedNodes_.extent(0))};
+  if (dampedNodes_.extent(0) > 0) {
+    update.dampedNodes = dampedNodes_.data();
+    update.numDamped = static_cast<int>(dampedNodes_.extent(0));
+  }
   forEachNodeChunk("fracas::velocity_update", update);
   forcesCleared_ = true;  // the full update leaves f at zero (nothing reads it after the update)
   for (const auto& m : modules_) m->constrain(v, a);
@@ -195,7 +191,7 @@ void ExplicitIntegrator::initialize() {
 void ExplicitIntegrator::restored() { refreshOverlap(); }
 
 size_t ExplicitIntegrator::nodalStateBytes() const {
-  size_t bytes = viewBytes(mass_, dashpots_, dampedNodes_, dampedDashpots_, fastNodes_);
+  size_t bytes = viewBytes(mass_, dashpots_, dampedNodes_, fastNodes_);
   for (const auto& vector : {u_, v_, a_, f_, uOverlap_ == u_ ? Teuchos::null : uOverlap_,
                               vOverlap_ == v_ ? Teuchos::null : vOverlap_})
     if (!vector.is_null()) bytes += vector->getLocalLength() * vector->getNumVectors() * sizeof(double);

@@ -104,9 +104,7 @@ class ExplicitIntegrator {
   Teuchos::RCP<MultiVector> uOverlap_, vOverlap_;  // u_ and v_ themselves where no rank has ghosts
   Kokkos::View<double*, MemSpace> mass_;
   Kokkos::View<double* [3], MemSpace> dashpots_;
-  // Where few nodes carry dashpots: those nodes and their dashpots (VerletUpdates.hpp's DampedNodes); else empty.
-  Kokkos::View<int*, MemSpace> dampedNodes_;
-  Kokkos::View<double*, MemSpace> dampedDashpots_;
+  Kokkos::View<int*, MemSpace> dampedNodes_;  // where few nodes carry dashpots, those (VelocityUpdate); else empty
   Kokkos::View<unsigned char*, MemSpace> fastNodes_;  // multi-rate stepping: 1 for a fast owned node, else 0
 };
 

@@ -146,18 +146,17 @@ void Kick::operator()(int begin, int end) const { partialKick(begin, end, h, vx,
 // than the buffer holds takes the general loop.
 void VelocityUpdate::sparselyDampedUpdate(int begin, int end) const {
   constexpr int kBuffer = 64;
-  const int* first = std::lower_bound(damped.nodes, damped.nodes + damped.count, begin);
-  const int* last = std::lower_bound(first, damped.nodes + damped.count, end);
+  const int* first = std::lower_bound(dampedNodes, dampedNodes + numDamped, begin);
+  const int* last = std::lower_bound(first, dampedNodes + numDamped, end);
   const int listed = static_cast<int>(last - first);
   if (listed > kBuffer) {
     dampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, dashpots);
     return;
   }
   double result[kBuffer][4];
-  const double* c = damped.dashpots + 3 * (first - damped.nodes);
   for (int j = 0; j < listed; ++j) {
     const int i = first[j];
-    dampedNode(mass[i], c + 3 * j, h, vx[i], vy[i], fx[i], fy[i], result[j][0], result[j][1], result[j][2],
+    dampedNode(mass[i], dashpots + 3 * i, h, vx[i], vy[i], fx[i], fy[i], result[j][0], result[j][1], result[j][2],
                result[j][3]);
   }
   zeroDashpotUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass);
@@ -175,7 +174,7 @@ void VelocityUpdate::operator()(int begin, int end) const {
     partialDampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, dashpots, rate, which);
   else if (rate)
     partialUndampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, rate, which);
-  else if (dashpots && damped.nodes)
+  else if (dashpots && dampedNodes)
     sparselyDampedUpdate(begin, end);
   else if (dashpots)
     dampedUpdate(begin, end, h, vx, vy, ax, ay, fx, fy, mass, dashpots);

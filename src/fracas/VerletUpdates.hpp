@@ -48,19 +48,12 @@ struct Kick {
   void operator()(int begin, int end) const;
 };
 
-// The few nodes that carry dashpots (absorbing boundaries), for VelocityUpdate::damped.
-struct DampedNodes {
-  const int* nodes = nullptr;        // ascending
-  const double* dashpots = nullptr;  // (cxx, cyy, cxy) of each listed node
-  int count = 0;
-};
-
 // The second half, after the forces: with nodal dashpots C, (m I + h C) v_new = m v + h f and
 // a = (f - C v_new) / m; without, a = f / m and v += h a. Without `rate`, every node, and f is left at zero (the
 // next step's sums start from it, with no clearing pass of their own); with `rate`, only the nodes with
-// rate[i] == which, and f as it was (multi-rate stepping clears its own). Where `damped` lists the few nodes that
-// carry dashpots, the others take the damped formula with zero dashpots written in (the same operations, so the
-// same bits) and do not read theirs.
+// rate[i] == which, and f as it was (multi-rate stepping clears its own). Where `dampedNodes` lists the few nodes
+// that carry dashpots, the others take the damped formula with zero dashpots written in (the same operations, so
+// the same bits) and do not read theirs.
 struct VelocityUpdate {
   double *vx, *vy, *ax, *ay;
   double *fx, *fy;
@@ -69,7 +62,10 @@ struct VelocityUpdate {
   double h;
   const unsigned char* rate;
   unsigned char which;
-  DampedNodes damped;  // full updates only; where set, `dashpots` is still read where a range holds many of them
+  // Full updates only: the nodes with dashpots, ascending (null: read every node's); a range that holds many of
+  // them reads every node's too.
+  const int* dampedNodes = nullptr;
+  int numDamped = 0;
 
   VelocityUpdate(NodalView v, NodalView a, NodalView f, Kokkos::View<const double*, MemSpace> m,
                  Kokkos::View<const double* [3], MemSpace> c, bool hasDashpots, double halfStep,

@@ -48,16 +48,13 @@ template <class Damped>
 int differences(int n, int begin, int end, const Damped& damped) {
   const Nodes all = randomNodes(n, 7, damped), listed = randomNodes(n, 7, damped);
   std::vector<int> nodes;
-  std::vector<double> values;
   for (int i = 0; i < n; ++i)
-    if (damped(i)) {
-      nodes.push_back(i);
-      for (int j = 0; j < 3; ++j) values.push_back(listed.dashpots(i, j));
-    }
+    if (damped(i)) nodes.push_back(i);
   const double h = 2.5e-5;
   fracas::VelocityUpdate(all.v, all.a, all.f, all.mass, all.dashpots, true, h)(begin, end);
   fracas::VelocityUpdate sparse(listed.v, listed.a, listed.f, listed.mass, listed.dashpots, true, h);
-  sparse.damped = {nodes.data(), values.data(), static_cast<int>(nodes.size())};
+  sparse.dampedNodes = nodes.data();
+  sparse.numDamped = static_cast<int>(nodes.size());
   sparse(begin, end);
   int differ = 0;
   for (int i = 0; i < n; ++i)

@@ -263,8 +263,8 @@ void FixedModule::constrain(NodalView v, NodalView a) const {
   for (const auto& [nodes, component] : {std::pair{x_, 0}, std::pair{y_, 1}}) {
     const int c = component;
     const auto ids = nodes;
-    Kokkos::parallel_for(
-        "fracas::fix", Kokkos::RangePolicy<ExecSpace>(0, ids.extent(0)), KOKKOS_LAMBDA(const int k) {
+    forEachItem(
+        "fracas::fix", static_cast<int>(ids.extent(0)), KOKKOS_LAMBDA(const int k) {
           v(ids(k), c) = 0.0;
           a(ids(k), c) = 0.0;
         });

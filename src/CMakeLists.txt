@@ -14,4 +14,5 @@ target_sources(fracas PRIVATE
   fracas/ExplicitIntegrator.cpp
   fracas/MultiRateStep.cpp
   fracas/VerletUpdates.cpp
+  fracas/LoopBatch.cpp
 )

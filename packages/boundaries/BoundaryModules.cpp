@@ -83,11 +83,11 @@ void DeadLoadModule::initialize(NodalView displacementOwned, NodalView) {
   Teuchos::reduceAll(*mesh_->comm(), Teuchos::REDUCE_SUM, 1, &local, &referenceWork_);
 }
 
-void DeadLoadModule::addForces(const StepState&, NodalView forceOwned) {
+void DeadLoadModule::addForces(const StepState& state, NodalView forceOwned) {
   const auto nodes = nodes_;
   const auto f = forces_;
   forEachItem(
-      "fracas::dead_loads", static_cast<int>(nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
+      state.loops, "fracas::dead_loads", static_cast<int>(nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
         forceOwned(nodes(k), 0) += f(k, 0);
         forceOwned(nodes(k), 1) += f(k, 1);
       });
@@ -156,7 +156,7 @@ void RampedLoadModule::addForces(const StepState& state, NodalView forceOwned) {
   const auto nodes = nodes_;
   const auto f = forces_;
   forEachItem(
-      "fracas::ramped_loads", static_cast<int>(nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
+      state.loops, "fracas::ramped_loads", static_cast<int>(nodes.extent(0)), KOKKOS_LAMBDA(const int k) {
         forceOwned(nodes(k), 0) += r * f(k, 0);
         forceOwned(nodes(k), 1) += r * f(k, 1);
       });

@@ -27,6 +27,7 @@ class DeadLoadModule : public Module {
   void setup(const SetupContext& context) override;
   void initialize(NodalView displacementOwned, NodalView velocityOwned) override;
   void addForces(const StepState& state, NodalView forceOwned) override;
+  bool queuesLoops() const override { return true; }
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
 
  private:
@@ -47,6 +48,7 @@ class RampedLoadModule : public Module {
   void setup(const SetupContext& context) override;
   void initialize(NodalView displacementOwned, NodalView velocityOwned) override;
   void addForces(const StepState& state, NodalView forceOwned) override;
+  bool queuesLoops() const override { return true; }
   void accumulate(const StepState& state) override;
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
   double ramp(double time) const { return time >= rampTime_ ? 1.0 : time / rampTime_; }
@@ -70,6 +72,7 @@ class AbsorbingModule : public Module {
   void setup(const SetupContext& context) override;
   void addNodalDamping(Kokkos::View<double* [3], MemSpace> damping) const override;
   void addForces(const StepState&, NodalView) override {}
+  bool queuesLoops() const override { return true; }
   void accumulate(const StepState& state) override;
   void addEnergy(const StepState& state, EnergyLedger& ledger) const override;
 
@@ -88,6 +91,7 @@ class FixedModule : public Module {
   std::string name() const override { return "fixed boundaries"; }
   void setup(const SetupContext& context) override;
   void addForces(const StepState&, NodalView) override {}
+  bool queuesLoops() const override { return true; }
   void constrain(NodalView velocityOwned, NodalView accelerationOwned) const override;
 
  private:

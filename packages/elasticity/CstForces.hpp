@@ -8,7 +8,8 @@ namespace fracas::elasticity {
 
 using HostCstKernel = CstForceKernel<ExecSpace, MemSpace, ConstNodalView>;
 
-void computeElementForces(const HostCstKernel& kernel, int numElements);
+// Queued in `loops` where given (LoopBatch.hpp), else launched at once.
+void computeElementForces(const HostCstKernel& kernel, int numElements, LoopBatch* loops = nullptr);
 // The same over the listed blocks of kBlockElements elements only.
 void computeElementForces(const HostCstKernel& kernel, int numElements,
                           const Kokkos::View<const int*, MemSpace>& blocks);

@@ -187,8 +187,8 @@ void ElasticityModule::addForces(const StepState& state, NodalView forceOwned) {
     forces.dissipation = viscousDissipation_;
     forces.dissipationStep = state.dt;
   }
-  computeElementForces(forces, mesh_->numLocalElements());
-  gatherSlots(direct_.shared, cornerForces_, forceOwned);
+  computeElementForces(forces, mesh_->numLocalElements(), state.loops);
+  gatherSlots(direct_.shared, cornerForces_, forceOwned, state.loops);
 }
 
 void ElasticityModule::accumulate(const StepState& state) {

@@ -46,6 +46,7 @@ class ElasticityModule : public Module {
   TimeStepLimit stableTimeStep() const override;
   bool needsOverlapVelocity() const override { return damping_.stiffnessProportional > 0.0; }
   void addForces(const StepState& state, NodalView forceOwned) override;
+  bool queuesLoops() const override { return true; }
   void accumulate(const StepState& state) override;
   // Multi-rate stepping: each rate computes the elements that touch its nodes (ElementRates.hpp).
   StepRate stepRate() const override { return StepRate::Split; }

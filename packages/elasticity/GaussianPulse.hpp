@@ -27,6 +27,7 @@ class GaussianPulseModule : public Module {
   void initialize(NodalView displacementOwned, NodalView velocityOwned) override;
   bool disturbsEverywhere() const override { return true; }
   void addForces(const StepState&, NodalView) override {}
+  bool queuesLoops() const override { return true; }
 
  private:
   PulseParameters pulse_;

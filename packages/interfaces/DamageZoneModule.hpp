@@ -21,6 +21,7 @@ class DamageZoneModule : public Module {
 
   void setup(const SetupContext& context) override;
   void addForces(const StepState& state, NodalView force) override { interfaces_.addForces(state, force); }
+  bool queuesLoops() const override { return true; }
   void addSpringStiffness(Kokkos::View<double*, MemSpace> rowSum) const override {
     interfaces_.addSpringStiffness(rowSum);
   }

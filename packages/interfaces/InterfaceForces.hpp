@@ -8,6 +8,7 @@ namespace fracas::interfaces {
 
 using HostInterfaceKernel = InterfaceForceKernel<MemSpace, ConstNodalView>;
 
-void computeInterfaceForces(const HostInterfaceKernel& kernel, int numInterfaces);
+// Queued in `loops` where given (LoopBatch.hpp), else launched at once.
+void computeInterfaceForces(const HostInterfaceKernel& kernel, int numInterfaces, LoopBatch* loops = nullptr);
 
 }  // namespace fracas::interfaces

@@ -265,9 +265,9 @@ void InterfaceSet::addForces(const StepState& state, NodalView force) {
     const InterfaceForceKernel<MemSpace, ConstNodalView> kernel{
         geo,       law_, lawTable_, length_, frictionPenalty_, constants_, staticFriction_, handover_, endState_,
         endRecord_, interfaceState_, slotForce_, time, dt, threshold};
-    computeInterfaceForces(kernel, static_cast<int>(n));
+    computeInterfaceForces(kernel, static_cast<int>(n), state.loops);
   }
-  gatherSlots(gather_, slotForce_, force);
+  gatherSlots(gather_, slotForce_, force, state.loops);
 }
 
 void InterfaceSet::enableHandover(std::vector<std::array<double, 2>> radius) {

@@ -33,6 +33,7 @@ class StationModule : public Module {
   std::string name() const override;
   void setup(const SetupContext& context) override;
   void addForces(const StepState&, NodalView) override {}
+  bool queuesLoops() const override { return true; }
   void openOutput(const std::string& directory, long resumeAfterStep) override;
   void writeOutput(const StepState& state, long step, bool last) override;
   void resumeOutput(const StepState& state, long step) override;

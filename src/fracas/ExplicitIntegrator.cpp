@@ -157,20 +157,28 @@ void ExplicitIntegrator::refreshOverlap() {
   if (needOverlapVelocity_ && vOverlap_ != v_) mesh_.importToOverlap(*v_, *vOverlap_);
 }
 
-void ExplicitIntegrator::computeAccelerations(const StepState& state) {
+void ExplicitIntegrator::computeAccelerations(const StepState& state, LoopBatch* loops) {
   const NodalView f = nodal(*f_);
-  if (!forcesCleared_) forEachNodeChunk("fracas::clear_forces", ClearForces(f));
+  if (!forcesCleared_) forEachNodeChunk("fracas::clear_forces", ClearForces(f), loops);
   forcesCleared_ = false;
-  for (const auto& m : modules_) m->addForces(state, f);
+  StepState queuing = state;
+  queuing.loops = loops;
+  // A module that launches its loops at once must find the queued ones done: they come before it.
+  const auto stateFor = [&](const Module& m) -> const StepState& {
+    if (loops && !m.queuesLoops()) loops->run();
+    return m.queuesLoops() ? queuing : state;
+  };
+  for (const auto& m : modules_) m->addForces(stateFor(*m), f);
   for (const auto& m : modules_)
-    if (m->hasCouplingForces()) m->addCouplingForces(state, f, mass_, dashpots_);
+    if (m->hasCouplingForces()) m->addCouplingForces(stateFor(*m), f, mass_, dashpots_);
   const NodalView v = nodal(*v_), a = nodal(*a_);
   VelocityUpdate update(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_);
   if (dampedNodes_.extent(0) > 0) {
     update.dampedNodes = dampedNodes_.data();
     update.numDamped = static_cast<int>(dampedNodes_.extent(0));
   }
-  forEachNodeChunk("fracas::velocity_update", update);
+  forEachNodeChunk("fracas::velocity_update", update, loops);
+  if (loops) loops->run();
   forcesCleared_ = true;  // the full update leaves f at zero (nothing reads it after the update)
   for (const auto& m : modules_) m->constrain(v, a);
 }
@@ -204,9 +212,12 @@ void ExplicitIntegrator::step() {
     return;
   }
   const double dt = dt_;
-  forEachNodeChunk("fracas::drift", Drift(nodal(*u_), nodal(*v_), nodal(*a_), dt));
-  refreshOverlap();
-  computeAccelerations(currentState());
+  forEachNodeChunk("fracas::drift", Drift(nodal(*u_), nodal(*v_), nodal(*a_), dt), &stepLoops_);
+  if (uOverlap_ != u_ || (needOverlapVelocity_ && vOverlap_ != v_)) {  // the ghosts' copies need the drift done
+    stepLoops_.run();
+    refreshOverlap();
+  }
+  computeAccelerations(currentState(), &stepLoops_);
   time_ += dt;
   ++step_;
   const StepState end = currentState();

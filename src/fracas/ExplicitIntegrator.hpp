@@ -14,6 +14,7 @@
 // the step that the fast nodes' elements see. With m = 1 this is the single-rate step, bit for bit.
 #include "fracas/Discretization.hpp"
 #include "fracas/EnergyLedger.hpp"
+#include "fracas/LoopBatch.hpp"
 #include "fracas/Module.hpp"
 
 #include <Tpetra_MultiVector.hpp>
@@ -69,7 +70,9 @@ class ExplicitIntegrator {
   StepState currentState() const;
 
  private:
-  void computeAccelerations(const StepState& state);
+  // The forces and the velocity update; with `loops`, the loops of the modules that queue theirs (Module::
+  // queuesLoops) and the integrator's own are queued there and run together before the constraints.
+  void computeAccelerations(const StepState& state, LoopBatch* loops = nullptr);
   // Multi-rate stepping (MultiRateStep.cpp): the forces on the nodes of one rate, into f_, then their update.
   void multiRateStep();
   void addRateForces(StepRate rate, const StepState& state);
@@ -77,17 +80,25 @@ class ExplicitIntegrator {
   void accumulateRate(StepRate rate, const StepState& end);
   void refreshOverlap();
   void listDampedNodes();
-  // Runs update(begin, end) over the owned nodes in chunks (VerletUpdates.hpp), as the kernel `name`.
+  // Runs update(begin, end) over the owned nodes in chunks (VerletUpdates.hpp), as the kernel `name`; queued in
+  // `loops` where given.
   template <class Update>
-  void forEachNodeChunk(const char* name, const Update& update) const {
+  void forEachNodeChunk(const char* name, const Update& update, LoopBatch* loops = nullptr) const {
     const LO n = mesh_.numOwnedNodes();
     constexpr int kNodesPerChunk = 512;  // one call of the update (CpuClones.hpp) per chunk
+    const auto chunks = [=](int first, int last) {
+      for (int chunk = first; chunk < last; ++chunk) {
+        const int begin = chunk * kNodesPerChunk, end = begin + kNodesPerChunk;
+        update(begin, end < n ? end : n);
+      }
+    };
+    const int numChunks = (n + kNodesPerChunk - 1) / kNodesPerChunk;
+    if (loops) {
+      loops->add(name, numChunks, chunks);
+      return;
+    }
     Kokkos::parallel_for(
-        name, Kokkos::RangePolicy<ExecSpace>(0, (n + kNodesPerChunk - 1) / kNodesPerChunk),
-        KOKKOS_LAMBDA(const int chunk) {
-          const int begin = chunk * kNodesPerChunk, end = begin + kNodesPerChunk;
-          update(begin, end < n ? end : n);
-        });
+        name, Kokkos::RangePolicy<ExecSpace>(0, numChunks), KOKKOS_LAMBDA(const int chunk) { chunks(chunk, chunk + 1); });
   }
   static NodalView nodal(MultiVector& mv) { return mv.getLocalViewDevice(Tpetra::Access::ReadWrite); }
 
@@ -97,6 +108,7 @@ class ExplicitIntegrator {
   bool hasDashpots_ = false;
   bool forcesCleared_ = false;  // f_ is all zero (the last velocity update cleared it)
   bool multiRate_ = false;
+  LoopBatch stepLoops_;  // single-rate steps: the queue of a step's loops (kept for its capacity)
   int substeps_ = 1;
   double dt_ = 0.0, time_ = 0.0;
   long step_ = 0;

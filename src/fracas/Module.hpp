@@ -4,6 +4,7 @@
 // node is the same on every rank count.
 #include "fracas/Discretization.hpp"
 #include "fracas/EnergyLedger.hpp"
+#include "fracas/LoopBatch.hpp"
 #include "fracas/Material.hpp"
 #include "fracas/MemoryUse.hpp"
 #include "fracas/StateRegistry.hpp"
@@ -37,6 +38,9 @@ struct StepState {
   ConstNodalView velocityOverlap;
   ConstNodalView displacementOwned;
   ConstNodalView velocityOwned;    // in addForces: half-step velocity; in accumulate: end-of-step velocity
+  // In addForces and addCouplingForces of a module that queuesLoops(), where not null: the queue for its loops
+  // (LoopBatch.hpp), run by the integrator after the velocity update. Elsewhere null: launch at once.
+  LoopBatch* loops = nullptr;
   double time = 0.0;
   double dt = 0.0;
 };
@@ -97,6 +101,11 @@ class Module {
                                  Kokkos::View<const double*, MemSpace> mass,
                                  Kokkos::View<const double* [3], MemSpace> dashpots) {}
   virtual bool hasCouplingForces() const { return false; }
+  // True when addForces and addCouplingForces queue every loop in state.loops where it is set, and read no
+  // loop's result on the host before the step ends: the integrator then runs all of a step's loops in one
+  // parallel launch (LoopBatch.hpp). Otherwise it runs what is queued before calling the module, whose loops
+  // launch at once.
+  virtual bool queuesLoops() const { return false; }
 
   // Multi-rate stepping. A module's rate; by default the modules with springs are fast. A Split module is told
   // once which overlap nodes are fast, and then computes its forces and accumulates one rate at a time, in place

@@ -3,6 +3,7 @@
 // (Kokkos::Serial, which shares the host's memory): waking the other threads and waiting for them costs more than
 // such a loop does (about 4 us per launch at 2 threads against 2 us for the whole loop on one, docs/performance.md).
 // Each item is independent of the others, so which space runs the loop changes no result.
+#include "fracas/LoopBatch.hpp"
 #include "fracas/Types.hpp"
 
 #include <Kokkos_Core.hpp>
@@ -23,6 +24,22 @@ void forEachItem(const char* name, int n, const Functor& f) {
   }
 #endif
   Kokkos::parallel_for(name, Kokkos::RangePolicy<ExecSpace>(0, n), f);
+}
+
+// The same queued in `loops` where given (LoopBatch.hpp): on one thread below kFewItems items.
+template <class Functor>
+void forEachItem(LoopBatch* loops, const char* name, int n, const Functor& f) {
+  if (!loops) {
+    forEachItem(name, n, f);
+    return;
+  }
+  const auto body = [f](int begin, int end) {
+    for (int k = begin; k < end; ++k) f(k);
+  };
+  if (n < kFewItems)
+    loops->addOnOneThread(name, n, body);
+  else
+    loops->add(name, n, body);
 }
 
 }  // namespace fracas

@@ -10,3 +10,5 @@ fracas_add_test(NAME test_slot_gather SOURCES test_slot_gather.cpp ${PROJECT_SOU
                 LABELS unit)
 fracas_add_test(NAME test_verlet_updates SOURCES test_verlet_updates.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
                 LABELS unit)
+fracas_add_test(NAME test_loop_batch SOURCES test_loop_batch.cpp ${PROJECT_SOURCE_DIR}/tests/common/TestMain.cpp
+                LABELS unit)

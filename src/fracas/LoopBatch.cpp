@@ -67,14 +67,19 @@ void LoopBatch::run() {
 }
 
 void LoopBatch::runOneByOne() {
+  const int threads = ExecSpace::concurrency();
   for (const Loop& loop : loops_) {
     const Body& body = loop.body;
+    const long count = loop.count;
     if (loop.oneThread) {
       Kokkos::parallel_for(loop.name, Kokkos::RangePolicy<ExecSpace>(0, 1), [&](int) { body(0, loop.count); });
-    } else {
-      Kokkos::parallel_for(loop.name, Kokkos::RangePolicy<ExecSpace>(0, loop.count),
-                           [&](int item) { body(item, item + 1); });
+      continue;
     }
+    // One index per thread, each the share it takes in runTogether.
+    Kokkos::parallel_for(loop.name, Kokkos::RangePolicy<ExecSpace>(0, threads), [&](int rank) {
+      const int begin = static_cast<int>(count * rank / threads), end = static_cast<int>(count * (rank + 1) / threads);
+      if (begin < end) body(begin, end);
+    });
   }
   loops_.clear();
 }

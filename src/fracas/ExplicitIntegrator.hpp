@@ -98,7 +98,8 @@ class ExplicitIntegrator {
       return;
     }
     Kokkos::parallel_for(
-        name, Kokkos::RangePolicy<ExecSpace>(0, numChunks), KOKKOS_LAMBDA(const int chunk) { chunks(chunk, chunk + 1); });
+        name, Kokkos::RangePolicy<ExecSpace>(0, numChunks),
+        KOKKOS_LAMBDA(const int chunk) { chunks(chunk, chunk + 1); });
   }
   static NodalView nodal(MultiVector& mv) { return mv.getLocalViewDevice(Tpetra::Access::ReadWrite); }
 

@@ -22,7 +22,7 @@ namespace {
 // The threads of the launch wait for each other here between loops. Kokkos' team barrier hands a waiting thread
 // back to the OS, which on two cores made each of the step's eight barriers cost 1-11 us (the step's wall time
 // 2 % above its CPU time); this one spins, the launch's threads being the rank's own cores, and yields only after
-// a long wait (more threads than cores).
+// a long wait (more threads than cores). Its atomics only order the threads: no result is summed through them.
 class SpinBarrier {
  public:
   explicit SpinBarrier(int threads) : threads_(threads) {}

@@ -50,6 +50,13 @@ class SpinBarrier {
   alignas(64) std::atomic<int> generation_{0};
 };
 
+// Thread `rank`'s contiguous share of a loop's items, begin .. end - 1, of `threads` threads.
+struct Share {
+  int begin, end;
+  Share(long count, long rank, long threads)
+      : begin(static_cast<int>(count * rank / threads)), end(static_cast<int>(count * (rank + 1) / threads)) {}
+};
+
 }  // namespace
 
 void LoopBatch::push(const char* name, int count, Body body, bool oneThread) {
@@ -70,15 +77,14 @@ void LoopBatch::runOneByOne() {
   const int threads = ExecSpace::concurrency();
   for (const Loop& loop : loops_) {
     const Body& body = loop.body;
-    const long count = loop.count;
     if (loop.oneThread) {
       Kokkos::parallel_for(loop.name, Kokkos::RangePolicy<ExecSpace>(0, 1), [&](int) { body(0, loop.count); });
       continue;
     }
     // One index per thread, each the share it takes in runTogether.
     Kokkos::parallel_for(loop.name, Kokkos::RangePolicy<ExecSpace>(0, threads), [&](int rank) {
-      const int begin = static_cast<int>(count * rank / threads), end = static_cast<int>(count * (rank + 1) / threads);
-      if (begin < end) body(begin, end);
+      const Share share(loop.count, rank, threads);
+      if (share.begin < share.end) body(share.begin, share.end);
     });
   }
   loops_.clear();
@@ -100,9 +106,8 @@ void LoopBatch::runTogether() {
         if (rank == 0) loop.body(0, loop.count);
         continue;
       }
-      const int begin = static_cast<int>(loop.count * rank / threads);
-      const int end = static_cast<int>(loop.count * (rank + 1) / threads);
-      if (begin < end) loop.body(begin, end);
+      const Share share(loop.count, rank, threads);
+      if (share.begin < share.end) loop.body(share.begin, share.end);
     }
   });
 }

@@ -6,14 +6,11 @@ namespace fracas::elasticity {
 
 void computeElementForces(const HostCstKernel& kernel, int numElements, LoopBatch* loops) {
   using Blocked = BlockedCstForces<ExecSpace, MemSpace, ConstNodalView>;
-  if (!loops) {
-    Blocked::run(kernel, numElements);
-    return;
-  }
   const Blocked forces{kernel, numElements};
-  loops->add("fracas::cst_forces", (numElements + Blocked::N - 1) / Blocked::N, [forces](int first, int last) {
-    for (int block = first; block < last; ++block) forces(block);
-  });
+  LoopBatch::addOrRun(loops, "fracas::cst_forces", (numElements + Blocked::N - 1) / Blocked::N,
+                      [forces](int first, int last) {
+                        for (int block = first; block < last; ++block) forces(block);
+                      });
 }
 
 void computeElementForces(const HostCstKernel& kernel, int numElements,

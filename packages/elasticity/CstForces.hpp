@@ -8,7 +8,7 @@ namespace fracas::elasticity {
 
 using HostCstKernel = CstForceKernel<ExecSpace, MemSpace, ConstNodalView>;
 
-// Queued in `loops` where given (LoopBatch.hpp), else launched at once.
+// Queued in `loops` where given (LoopBatch.hpp), else run at once.
 void computeElementForces(const HostCstKernel& kernel, int numElements, LoopBatch* loops = nullptr);
 // The same over the listed blocks of kBlockElements elements only.
 void computeElementForces(const HostCstKernel& kernel, int numElements,

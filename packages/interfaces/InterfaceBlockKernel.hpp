@@ -43,10 +43,15 @@ struct BlockedInterfaceForces {
 
   template <class ExecSpace>
   static void run(const InterfaceForceKernel<MemSpace, DisplacementView>& kernel, int numInterfaces) {
-    if (!kernel.slot.span_is_contiguous()) throw std::logic_error("BlockedInterfaceForces: padded slot view");
+    requireContiguousSlots(kernel);
     const int blocks = (numInterfaces + B - 1) / B;
     Kokkos::parallel_for("fracas::interface_forces", Kokkos::RangePolicy<ExecSpace>(0, blocks),
                          BlockedInterfaceForces{kernel, numInterfaces});
+  }
+
+  // The block's store writes each end's slots as one run.
+  static void requireContiguousSlots(const InterfaceForceKernel<MemSpace, DisplacementView>& kernel) {
+    if (!kernel.slot.span_is_contiguous()) throw std::logic_error("BlockedInterfaceForces: padded slot view");
   }
 
  private:

@@ -8,7 +8,7 @@ namespace fracas::interfaces {
 
 using HostInterfaceKernel = InterfaceForceKernel<MemSpace, ConstNodalView>;
 
-// Queued in `loops` where given (LoopBatch.hpp), else launched at once.
+// Queued in `loops` where given (LoopBatch.hpp), else run at once.
 void computeInterfaceForces(const HostInterfaceKernel& kernel, int numInterfaces, LoopBatch* loops = nullptr);
 
 }  // namespace fracas::interfaces

@@ -152,9 +152,11 @@ StepState ExplicitIntegrator::currentState() const {
   return s;
 }
 
-void ExplicitIntegrator::refreshOverlap() {
-  if (uOverlap_ != u_) mesh_.importToOverlap(*u_, *uOverlap_);
-  if (needOverlapVelocity_ && vOverlap_ != v_) mesh_.importToOverlap(*v_, *vOverlap_);
+void ExplicitIntegrator::refreshOverlap(LoopBatch* pending) {
+  const bool copyU = uOverlap_ != u_, copyV = needOverlapVelocity_ && vOverlap_ != v_;
+  if (pending && (copyU || copyV)) pending->run();  // the copies need the queued drift done
+  if (copyU) mesh_.importToOverlap(*u_, *uOverlap_);
+  if (copyV) mesh_.importToOverlap(*v_, *vOverlap_);
 }
 
 void ExplicitIntegrator::computeAccelerations(const StepState& state, LoopBatch* loops) {
@@ -163,14 +165,16 @@ void ExplicitIntegrator::computeAccelerations(const StepState& state, LoopBatch*
   forcesCleared_ = false;
   StepState queuing = state;
   queuing.loops = loops;
-  // A module that launches its loops at once must find the queued ones done: they come before it.
-  const auto stateFor = [&](const Module& m) -> const StepState& {
-    if (loops && !m.queuesLoops()) loops->run();
-    return m.queuesLoops() ? queuing : state;
+  // The state for module m's call: with the queue where m queues; else the queue is run first, for m launches
+  // its loops at once and must find the loops queued before it done.
+  const auto runQueueUnlessQueuing = [&](const Module& m) -> const StepState& {
+    if (m.queuesLoops()) return queuing;
+    if (loops) loops->run();
+    return state;
   };
-  for (const auto& m : modules_) m->addForces(stateFor(*m), f);
+  for (const auto& m : modules_) m->addForces(runQueueUnlessQueuing(*m), f);
   for (const auto& m : modules_)
-    if (m->hasCouplingForces()) m->addCouplingForces(stateFor(*m), f, mass_, dashpots_);
+    if (m->hasCouplingForces()) m->addCouplingForces(runQueueUnlessQueuing(*m), f, mass_, dashpots_);
   const NodalView v = nodal(*v_), a = nodal(*a_);
   VelocityUpdate update(v, a, f, mass_, dashpots_, hasDashpots_, 0.5 * dt_);
   if (dampedNodes_.extent(0) > 0) {
@@ -213,10 +217,7 @@ void ExplicitIntegrator::step() {
   }
   const double dt = dt_;
   forEachNodeChunk("fracas::drift", Drift(nodal(*u_), nodal(*v_), nodal(*a_), dt), &stepLoops_);
-  if (uOverlap_ != u_ || (needOverlapVelocity_ && vOverlap_ != v_)) {  // the ghosts' copies need the drift done
-    stepLoops_.run();
-    refreshOverlap();
-  }
+  refreshOverlap(&stepLoops_);
   computeAccelerations(currentState(), &stepLoops_);
   time_ += dt;
   ++step_;

@@ -78,10 +78,11 @@ class ExplicitIntegrator {
   void addRateForces(StepRate rate, const StepState& state);
   void updateRateVelocity(StepRate rate, double halfStep);
   void accumulateRate(StepRate rate, const StepState& end);
-  void refreshOverlap();
+  // Imports u (and v) into their overlap copies, where there are ghosts; runs `pending` first if it imports.
+  void refreshOverlap(LoopBatch* pending = nullptr);
   void listDampedNodes();
-  // Runs update(begin, end) over the owned nodes in chunks (VerletUpdates.hpp), as the kernel `name`; queued in
-  // `loops` where given.
+  // Runs update(begin, end) over the owned nodes in chunks (VerletUpdates.hpp), as the kernel `name`: queued in
+  // `loops` where given, else at once.
   template <class Update>
   void forEachNodeChunk(const char* name, const Update& update, LoopBatch* loops = nullptr) const {
     const LO n = mesh_.numOwnedNodes();
@@ -92,14 +93,7 @@ class ExplicitIntegrator {
         update(begin, end < n ? end : n);
       }
     };
-    const int numChunks = (n + kNodesPerChunk - 1) / kNodesPerChunk;
-    if (loops) {
-      loops->add(name, numChunks, chunks);
-      return;
-    }
-    Kokkos::parallel_for(
-        name, Kokkos::RangePolicy<ExecSpace>(0, numChunks),
-        KOKKOS_LAMBDA(const int chunk) { chunks(chunk, chunk + 1); });
+    LoopBatch::addOrRun(loops, name, (n + kNodesPerChunk - 1) / kNodesPerChunk, chunks);
   }
   static NodalView nodal(MultiVector& mv) { return mv.getLocalViewDevice(Tpetra::Access::ReadWrite); }
 

@@ -4,6 +4,7 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <stdexcept>
@@ -63,14 +64,34 @@ void LoopBatch::push(const char* name, int count, Body body, bool oneThread) {
   if (count > 0) loops_.push_back({name, count, std::move(body), oneThread});
 }
 
+void LoopBatch::addOrRun(LoopBatch* loops, const char* name, int count, Body body) {
+  LoopBatch now;
+  (loops ? *loops : now).add(name, count, std::move(body));
+  now.run();
+}
+
+void LoopBatch::addOrRunOnOneThread(LoopBatch* loops, const char* name, int count, Body body) {
+  LoopBatch now;
+  (loops ? *loops : now).addOnOneThread(name, count, std::move(body));
+  now.run();
+}
+
 void LoopBatch::run() {
   static const bool apart = std::getenv("FRACAS_LOOPS_APART") != nullptr;
   if (apart) {
     runOneByOne();
     return;
   }
-  if (!loops_.empty()) runTogether();
+  if (loops_.empty()) return;
+  if (std::all_of(loops_.begin(), loops_.end(), [](const Loop& loop) { return loop.oneThread; }))
+    runHere();
+  else
+    runTogether();
   loops_.clear();
+}
+
+void LoopBatch::runHere() {
+  for (const Loop& loop : loops_) loop.body(0, loop.count);
 }
 
 void LoopBatch::runOneByOne() {

@@ -23,8 +23,13 @@ class LoopBatch {
   // would cost more than it saves.
   void addOnOneThread(const char* name, int count, Body body) { push(name, count, std::move(body), true); }
 
-  // Runs the queued loops and empties the queue: in one launch, unless FRACAS_LOOPS_APART is set in the
-  // environment, which makes it runOneByOne, for a profiler's per-kernel times.
+  // The same into `loops` where given, else run at once (a queue of one): the one path of every loop helper.
+  static void addOrRun(LoopBatch* loops, const char* name, int count, Body body);
+  static void addOrRunOnOneThread(LoopBatch* loops, const char* name, int count, Body body);
+
+  // Runs the queued loops and empties the queue: in one launch, or on the calling thread where every loop is
+  // for one thread (waking the others would cost more than such loops do); FRACAS_LOOPS_APART in the
+  // environment makes it runOneByOne, for a profiler's per-kernel times.
   void run();
   // The same, one launch per loop under the loop's name.
   void runOneByOne();
@@ -39,6 +44,7 @@ class LoopBatch {
   };
   void push(const char* name, int count, Body body, bool oneThread);
   void runTogether();
+  void runHere();
 
   std::vector<Loop> loops_;
 };

@@ -51,6 +51,25 @@ Kokkos::View<int*, typename Offsets::memory_space> rowsWithSlots(const Offsets& 
   return rows;
 }
 
+// A gather's raw arrays and strides, taken from its views once: gather(begin, end) sums rows begin .. end - 1
+// (gatherSlotRange), row r being node rows[r], or node r where rows is null.
+struct SlotGatherRange {
+  const int *rows, *offsets, *slots;
+  const double* contribution;
+  std::ptrdiff_t sc, sd;
+  double* force;
+  std::ptrdiff_t fi, fd;
+
+  template <class Offsets, class Slots, class Contributions, class Force>
+  SlotGatherRange(const Offsets& o, const Slots& s, const int* r, const Contributions& c, const Force& f)
+      : rows(r), offsets(o.data()), slots(s.data()), contribution(c.data()), sc(c.stride(0)), sd(c.stride(1)),
+        force(f.data()), fi(f.stride(0)), fd(f.stride(1)) {}
+
+  void operator()(int begin, int end) const {
+    gatherSlotRange(begin, end, rows, offsets, slots, contribution, sc, sd, force, fi, fd);
+  }
+};
+
 // Sums the slots of the nodes listed in `rows` (rowsWithSlots), or of every node where `rows` is null.
 template <class ExecSpace, class Offsets, class Slots, class Contributions, class Force>
 void gatherSlotsOn(const Offsets& offsets, const Slots& slots, const int* rows, int numRows,
@@ -59,17 +78,12 @@ void gatherSlotsOn(const Offsets& offsets, const Slots& slots, const int* rows, 
                 "gatherSlotsOn runs on host execution spaces");
   if (numRows <= 0) return;
   constexpr int kRowsPerChunk = 128;  // small enough that a gather of a few thousand rows splits evenly
-  const int* o = offsets.data();
-  const int* s = slots.data();
-  const double* c = contributions.data();
-  double* f = force.data();
-  const std::ptrdiff_t sc = contributions.stride(0), sd = contributions.stride(1);
-  const std::ptrdiff_t fi = force.stride(0), fd = force.stride(1);
+  const SlotGatherRange gather(offsets, slots, rows, contributions, force);
   Kokkos::parallel_for(
       "fracas::gather_slots", Kokkos::RangePolicy<ExecSpace>(0, (numRows + kRowsPerChunk - 1) / kRowsPerChunk),
       KOKKOS_LAMBDA(const int chunk) {
         const int begin = chunk * kRowsPerChunk, end = begin + kRowsPerChunk;
-        gatherSlotRange(begin, end < numRows ? end : numRows, rows, o, s, c, sc, sd, f, fi, fd);
+        gather(begin, end < numRows ? end : numRows);
       });
 }
 

@@ -1,7 +1,7 @@
 // A queue of loops run in one launch (LoopBatch.hpp) against the same loops written out one after the other on
 // the host: each loop reads what the loops before it wrote at items of other threads' shares, so a loop begun
 // before the one before it ended would read stale values. Run by the Serial build and, in the OpenMP build, on
-// every thread it has.
+// every thread it has. And the helpers' one path, LoopBatch::addOrRun: queued where given a queue, else at once.
 #include "fracas/LoopBatch.hpp"
 
 #include <gtest/gtest.h>
@@ -87,6 +87,25 @@ TEST(LoopBatch, OneLaunchPerLoopGivesTheSameBits) {
   loops.runOneByOne();
   EXPECT_TRUE(loops.empty());
   expectSameBits(x, expected);
+}
+
+TEST(LoopBatch, AddOrRunQueuesWhereGivenAQueueAndElseRunsAtOnce) {
+  std::vector<int> now(kItems, 0), later(kItems, 0);
+  int *n = now.data(), *l = later.data();
+  const auto mark = [](int* x) {
+    return [x](int begin, int end) {
+      for (int i = begin; i < end; ++i) x[i] += i + 1;
+    };
+  };
+  fracas::LoopBatch loops;
+  fracas::LoopBatch::addOrRun(nullptr, "test::now", kItems, mark(n));
+  fracas::LoopBatch::addOrRunOnOneThread(nullptr, "test::now_again", kItems, mark(n));
+  fracas::LoopBatch::addOrRun(&loops, "test::later", kItems, mark(l));
+  fracas::LoopBatch::addOrRunOnOneThread(&loops, "test::later_again", kItems, mark(l));
+  for (int i = 0; i < kItems; ++i) ASSERT_EQ(now[i], 2 * (i + 1)) << i;
+  for (int i = 0; i < kItems; ++i) ASSERT_EQ(later[i], 0) << i;
+  loops.run();
+  for (int i = 0; i < kItems; ++i) ASSERT_EQ(later[i], 2 * (i + 1)) << i;
 }
 
 TEST(LoopBatch, AnEmptyQueueRunsNothing) {
